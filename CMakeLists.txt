@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.20)
+project(fillerpack VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FPK_BUILD_TESTS "Build the unit, determinism and golden tests" ON)
+option(FPK_WERROR "Treat warnings as errors (CI)" OFF)
+option(FPK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Determinism contract (SPEC section 5): no FMA contraction, no fast-math, anywhere.
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+if(FPK_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FPK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+
+file(GLOB_RECURSE FPK_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*.cpp)
+add_library(fillerpack_core STATIC ${FPK_CORE_SOURCES})
+target_include_directories(fillerpack_core PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_link_libraries(fillerpack_core PUBLIC Threads::Threads)
+target_compile_definitions(fillerpack_core PUBLIC FPK_VERSION_STRING="${PROJECT_VERSION}")
+
+add_subdirectory(capi)
+add_subdirectory(tools)
+
+if(FPK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,66 @@
+// The pair loop: walks the Verlet list, evaluates the force law of pair_law.h
+// for every pair inside its cutoff, and accumulates forces, the molecular virial
+// and (when asked) the energy in fixed point (fixed_point.h). Each thread sums
+// into its own integer buffers; the buffers are added in a fixed order, so the
+// result is the same bit for bit for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "force/fixed_point.h"
+#include "force/pair_law.h"
+#include "io/error.h"
+#include "neighbor/verlet_list.h"
+#include "parallel/thread_pool.h"
+
+namespace fpk {
+
+struct OverflowError : Error {
+  using Error::Error;
+};
+
+struct PairInputs {
+  SphereCoords coords;                       // world positions r_i = R_body + d_i
+  const double *off_x, *off_y, *off_z;       // d_i = r_i - R_body (not wrapped), for the molecular virial
+  const double *vel_x, *vel_y, *vel_z;       // sphere velocities
+  double box = 0.0;
+  uint64_t step = 0;                         // noise counter: the step whose forces these are
+  uint64_t seed = 0;
+};
+
+struct PairOutputs {
+  std::vector<int64_t> fx, fy, fz;  // fixed-point force on each sphere
+  int128 virial = 0;                // sum over pairs of (R_mu - R_nu) . f_ij, fixed point
+  int128 energy = 0;                // sum over pairs of phi, fixed point (only if computed)
+};
+
+class PairForces {
+ public:
+  void configure(std::vector<PairCoeff> coeff, int ntypes, double kappa, double kT, double dt,
+                 const FixedPointScale& scale, bool compute_energy, int threads);
+  const PairCoeff& coeff(int a, int b) const { return coeff_[a * ntypes_ + b]; }
+
+  // Throws OverflowError naming the step and the pair when a force leaves the fixed-point range.
+  void compute(const PairInputs& in, const VerletList& list, ThreadPool& pool, PairOutputs& out);
+
+ private:
+  struct ThreadState {
+    std::vector<int64_t> f;  // 3 n, interleaved
+    int128 virial = 0, energy = 0;
+    int heavy = 0;
+    bool failed = false;
+    uint32_t bad_i = 0, bad_j = 0;
+    double bad_r = 0.0, bad_f = 0.0;
+  };
+  void record(ThreadState& ts, uint32_t i, uint32_t j, double r, double f) const;
+
+  std::vector<PairCoeff> coeff_;
+  int ntypes_ = 0;
+  double kappa_ = 0.0, random_amplitude_ = 0.0;
+  FixedPointScale scale_;
+  bool compute_energy_ = false;
+  std::vector<ThreadState> threads_;
+};
+
+}  // namespace fpk

@@ -1,0 +1,45 @@
+// The equations of motion (SPEC section 4) and their two time-stepping schemes.
+//
+//   dR/dt = P/M + eta R          dP/dt = F_body          rigid rotation from the torque
+//   d eta/dt = V (p(t) - p_eq) / (tau_p^2 N k_B T)        dV/dt = 3 V eta
+//   p(t) = (sum_bodies P^2/M + W) / (3 V),   W the molecular virial
+//
+// The DPD pair forces are the only thermostat. With eta fixed over a drift, the
+// position flow is solved exactly: R <- e^(eta h) R + h phi(eta h) P/M with
+// phi(x) = (e^x - 1)/x, and the box side scales by e^(eta h) (bodies keep their shape).
+//
+// NoSquishVerlet (default): eta half kick, P and pi half kicks, NO_SQUISH free
+// rotation, exact drift, new forces (DPD uses the half-step velocities), half kicks.
+// FinchamLeapfrog: forces at step start from the half-step velocities; leapfrog kicks
+// of P and the space-frame angular momentum; Fincham's implicit quaternion step.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "math/vec3.h"
+#include "model/system.h"
+#include "sim/params.h"
+
+namespace fpk {
+
+// What the force field returns for the current state: per-body force and space-frame
+// torque, the molecular virial W and (optionally) the potential energy U.
+struct BodyLoads {
+  std::vector<Vec3> force;
+  std::vector<Vec3> torque;
+  double virial = 0.0;
+  double energy = 0.0;
+};
+
+using LoadsFunction = std::function<void(const System&, BodyLoads&)>;
+
+double translational_kinetic_x2(const System& s);  // sum P^2 / M
+double instantaneous_pressure(const System& s, double virial);
+
+// One step of either scheme. For NoSquishVerlet, loads must hold the forces of the
+// current state on entry and hold those of the new state on return. For FinchamLeapfrog
+// they are recomputed at the start. Returns the pressure p(t) the barostat used last.
+double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads);
+
+}  // namespace fpk

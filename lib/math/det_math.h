@@ -1,0 +1,55 @@
+// Transcendental functions that give bit-identical results on every platform.
+// libm implementations differ between vendors and versions in the last bit,
+// which breaks run-to-run reproducibility across machines; these are built
+// only from + - * / sqrt and exact operations (floor, ldexp, frexp), so the
+// result depends only on IEEE-754 double arithmetic. Compile without FMA
+// contraction (-ffp-contract=off) and without -ffast-math.
+#pragma once
+
+namespace fpk {
+
+// Relative error < 4e-16 on [-700, 700]. Overflows to +inf, underflows to 0.
+double det_exp(double x);
+
+// (e^x - 1) / x, accurate near 0 where the naive form cancels; 1 at x = 0.
+double det_expm1_over_x(double x);
+
+// Natural log; relative error < 4e-16. log(0) = -inf, x < 0 or NaN -> NaN.
+double det_log(double x);
+
+// x^y = exp(y log x) for x > 0 (x = 0 and x = +inf follow the limits, y = 0
+// gives 1, x < 0 gives NaN). The rounding error of y*log(x) is magnified by
+// |y log x|, so expect ~1e-16 * |y log x| relative error (~1e-14 when
+// |y log x| ~ 100); use det_root or pow_int where exactness matters.
+double det_pow(double x, double y);
+
+// Absolute error < 2e-16 for |x| <= 1e5; accuracy degrades slowly beyond
+// ~1e6 (the three-part pi/2 runs out of bits) but stays deterministic.
+double det_sin(double x);
+double det_cos(double x);
+void det_sincos(double x, double* s, double* c);
+
+// Gamma(x) for x > 0: relative error < 1e-14 on (0, 50], ~2e-14 up to the
+// overflow point 171.62. Gamma(0) = +inf, x < 0 or NaN -> NaN.
+double det_gamma(double x);
+
+// x^n by binary exponentiation. The sequence of multiplications depends only
+// on n, so the result is reproducible; it is exact whenever x^n fits in 53 bits.
+// Negative n gives 1 / x^|n|.
+constexpr double pow_int(double x, int n) {
+  unsigned m = n < 0 ? 0u - static_cast<unsigned>(n) : static_cast<unsigned>(n);
+  double r = 1.0;
+  double b = x;
+  while (m != 0) {
+    if (m & 1u) r *= b;
+    m >>= 1;
+    if (m != 0) b *= b;
+  }
+  return n < 0 ? 1.0 / r : r;
+}
+
+// x^(1/n) for x >= 0, n >= 1; correctly rounded or within 1 ulp (n <= 1000).
+// x < 0, NaN or n < 1 -> NaN.
+double det_root(double x, int n);
+
+}  // namespace fpk

@@ -1,0 +1,39 @@
+// A fixed set of std::thread workers that run one task per thread and wait for
+// all of them. Work is partitioned by the caller into fixed index ranges, and all
+// shared sums are integers, so the number of threads never changes a result.
+#pragma once
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace fpk {
+
+class ThreadPool {
+ public:
+  explicit ThreadPool(int threads);
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  int size() const { return static_cast<int>(workers_.size()) + 1; }
+
+  // Calls task(t) for t = 0 .. size()-1, t = 0 on the calling thread; returns when all are done.
+  // The task must not throw (record errors and report them after run()).
+  void run(const std::function<void(int)>& task);
+
+ private:
+  void worker_loop(int index);
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_cv_, done_cv_;
+  const std::function<void(int)>* task_ = nullptr;
+  unsigned long generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+};
+
+}  // namespace fpk

@@ -1,0 +1,43 @@
+// Run parameters of a simulation: thermostat, barostat, time step, cutoffs,
+// integrator, threads. All quantities are in the scene's units (k_B T, length, mass).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace fpk {
+
+enum class Integrator : int32_t {
+  NoSquishVerlet = 0,   // velocity Verlet with NO_SQUISH rotation (default)
+  FinchamLeapfrog = 1,  // the paper's leapfrog with Fincham's implicit quaternion step
+};
+
+enum class CutoffMode : int32_t {
+  Global = 0,   // one r_c for all pairs: r_cut if > 0, else 2 x the largest BH diameter
+  PerPair = 1,  // r_c,ij = 2 d_ij
+};
+
+// A per-pair override of the repulsion exponent n.
+struct ExponentOverride {
+  int type_a = 0, type_b = 0, n = 12;
+};
+
+struct Params {
+  int n = 12;             // repulsion exponent, integer 6..400
+  std::vector<ExponentOverride> n_overrides;
+  double kT = 1.0;        // k_B T_eq, energy
+  double kappa = 4.5;     // DPD friction, mass / time; lambda^2 = 2 kappa kT
+  double dt = 0.005;      // time step
+  bool constant_pressure = false;
+  double pressure = 0.0;  // p_eq, energy / length^3 (SPEC section 3 gives p* <-> beta p)
+  double tau_p = 5.0;     // barostat time
+  uint64_t seed = 1;
+  int threads = 1;
+  double skin = 0.3;      // Verlet-list skin, length
+  CutoffMode cutoff_mode = CutoffMode::Global;
+  double r_cut = 0.0;     // explicit global cutoff; 0 = automatic
+  Integrator integrator = Integrator::NoSquishVerlet;
+  bool compute_energy = false;  // potential energy is only summed when asked for
+};
+
+}  // namespace fpk

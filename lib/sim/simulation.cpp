@@ -1,0 +1,293 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "integrate/rigid_rotation.h"
+#include "io/error.h"
+#include "io/hash.h"
+#include "model/sizes.h"
+
+namespace fpk {
+
+namespace {
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Quat& q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw Error(what);
+}
+
+int pair_exponent(const Params& p, int a, int b) {
+  for (const ExponentOverride& o : p.n_overrides)
+    if ((o.type_a == a && o.type_b == b) || (o.type_a == b && o.type_b == a)) return o.n;
+  return p.n;
+}
+
+}  // namespace
+
+Simulation::Simulation(System system, Params params) : Simulation(std::move(system), std::move(params), nullptr) {}
+
+Simulation::Simulation(System system, Params params, const BodyLoads* restored)
+    : sys_(std::move(system)), par_(std::move(params)) {
+  validate();
+  configure();
+  update_spheres(sys_);
+  list_.build({x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size()}, sys_.box);
+  if (restored) {
+    loads_ = *restored;
+  } else if (par_.integrator == Integrator::NoSquishVerlet) {
+    compute_loads(sys_, loads_);
+  } else {
+    loads_.force.assign(sys_.bodies.size(), Vec3());
+    loads_.torque.assign(sys_.bodies.size(), Vec3());
+  }
+  last_pressure_ = instantaneous_pressure(sys_, loads_.virial);
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::validate() const {
+  const Params& p = par_;
+  require(p.n >= 6 && p.n <= 400, "parameter n: repulsion exponent must be an integer in 6..400, got " + std::to_string(p.n));
+  for (const ExponentOverride& o : p.n_overrides) {
+    require(o.n >= 6 && o.n <= 400, "parameter n override: exponent must be in 6..400, got " + std::to_string(o.n));
+    require(o.type_a >= 0 && o.type_b >= 0 && o.type_a < (int)sys_.types.size() && o.type_b < (int)sys_.types.size(),
+            "parameter n override: unknown sphere type index");
+  }
+  require(std::isfinite(p.kT) && p.kT > 0.0, "parameter kT: must be finite and > 0");
+  require(std::isfinite(p.kappa) && p.kappa >= 0.0, "parameter kappa: must be finite and >= 0");
+  require(std::isfinite(p.dt) && p.dt > 0.0, "parameter dt: must be finite and > 0");
+  require(std::isfinite(p.skin) && p.skin >= 0.0, "parameter skin: must be finite and >= 0");
+  require(p.threads >= 1 && p.threads <= 1024, "parameter threads: must be in 1..1024, got " + std::to_string(p.threads));
+  require(std::isfinite(p.r_cut) && p.r_cut >= 0.0, "parameter r_cut: must be finite and >= 0 (0 = automatic)");
+  if (p.constant_pressure) {
+    require(std::isfinite(p.pressure) && p.pressure > 0.0, "parameter pressure: must be finite and > 0 at constant pressure");
+    require(std::isfinite(p.tau_p) && p.tau_p > 0.0, "parameter tau_p: must be finite and > 0");
+  }
+  require(!sys_.types.empty(), "system: no sphere types");
+  for (size_t t = 0; t < sys_.types.size(); ++t) {
+    const SphereType& ty = sys_.types[t];
+    const std::string where = "sphere type " + std::to_string(t) + " ('" + ty.name + "'): ";
+    require(std::isfinite(ty.sigma) && ty.sigma > 0.0, where + "sigma must be finite and > 0");
+    require(std::isfinite(ty.epsilon) && ty.epsilon > 0.0, where + "epsilon must be finite and > 0");
+    require(std::isfinite(ty.mass) && ty.mass > 0.0, where + "mass must be finite and > 0");
+  }
+  require(!sys_.bodies.empty(), "system: no bodies");
+  require(std::isfinite(sys_.box) && sys_.box > 0.0, "system: box side must be finite and > 0");
+  require(std::isfinite(sys_.eta), "system: barostat eta must be finite");
+  for (size_t i = 0; i < sys_.bodies.size(); ++i) {
+    const Body& b = sys_.bodies[i];
+    const std::string where = "body " + std::to_string(i) + ": ";
+    require(b.templ >= 0 && b.templ < (int)sys_.templates.size(), where + "unknown template index " + std::to_string(b.templ));
+    require(finite(b.R) && finite(b.P) && finite(b.q) && finite(b.pi), where + "position, momentum or orientation is not finite");
+    require(std::fabs(norm(b.q) - 1.0) < 1e-6, where + "orientation quaternion is not normalised");
+  }
+  require(sys_.sphere_count() < (1ull << 32), "system: more than 2^32 spheres");
+}
+
+double Simulation::bh_diameter_of(int type) const {
+  const SphereType& t = sys_.types[type];
+  return bh_diameter(t.sigma, t.epsilon, pair_exponent(par_, type, type), par_.kT);
+}
+
+void Simulation::configure() {
+  const int nt = static_cast<int>(sys_.types.size());
+  std::vector<char> used(nt, 0);
+  for (const Body& b : sys_.bodies)
+    for (int ty : sys_.templates[b.templ].sphere_types) used[ty] = 1;
+
+  double d_max = 0.0, l_min = std::numeric_limits<double>::infinity();
+  for (int t = 0; t < nt; ++t) {
+    if (!used[t]) continue;
+    d_max = std::max(d_max, bh_diameter_of(t));
+    const SphereType& ty = sys_.types[t];
+    l_min = std::min(l_min, contact_length(ty.sigma, ty.epsilon, pair_exponent(par_, t, t), par_.kT));
+  }
+  scale_ = FixedPointScale::make(par_.kT, l_min);
+
+  std::vector<PairCoeff> coeff(nt * nt);
+  std::vector<double> cut(nt * nt);
+  for (int a = 0; a < nt; ++a)
+    for (int b = 0; b < nt; ++b) {
+      PairCoeff& c = coeff[a * nt + b];
+      c.sigma = 0.5 * (sys_.types[a].sigma + sys_.types[b].sigma);
+      c.epsilon = std::sqrt(sys_.types[a].epsilon * sys_.types[b].epsilon);
+      c.n = pair_exponent(par_, a, b);
+      if (par_.cutoff_mode == CutoffMode::PerPair)
+        c.r_cut = 2.0 * bh_diameter(c.sigma, c.epsilon, c.n, par_.kT);
+      else
+        c.r_cut = par_.r_cut > 0.0 ? par_.r_cut : 2.0 * d_max;
+      c.r_cut2 = c.r_cut * c.r_cut;
+      c.inv_r_cut = 1.0 / c.r_cut;
+      cut[a * nt + b] = c.r_cut;
+    }
+  forces_.configure(coeff, nt, par_.kappa, par_.kT, par_.dt, scale_, par_.compute_energy, par_.threads);
+  list_.configure(cut, nt, par_.skin);
+  require(sys_.box > 2.0 * list_.max_cut(),
+          "system: box side " + std::to_string(sys_.box) + " must exceed twice the largest cutoff " +
+              std::to_string(list_.max_cut()) + " (minimum image)");
+  pool_ = std::make_unique<ThreadPool>(par_.threads);
+
+  sphere_body_.clear();
+  sphere_type_.clear();
+  body_first_.clear();
+  for (size_t i = 0; i < sys_.bodies.size(); ++i) {
+    body_first_.push_back(static_cast<uint32_t>(sphere_body_.size()));
+    for (int ty : sys_.templates[sys_.bodies[i].templ].sphere_types) {
+      sphere_body_.push_back(static_cast<int32_t>(i));
+      sphere_type_.push_back(ty);
+    }
+  }
+  body_first_.push_back(static_cast<uint32_t>(sphere_body_.size()));
+  const size_t n = sphere_body_.size();
+  for (std::vector<double>* v : {&x_, &y_, &z_, &ox_, &oy_, &oz_, &vx_, &vy_, &vz_}) v->assign(n, 0.0);
+}
+
+void Simulation::set_threads(int threads) {
+  require(threads >= 1 && threads <= 1024, "threads: must be in 1..1024, got " + std::to_string(threads));
+  par_.threads = threads;
+  configure();
+  update_spheres(sys_);
+  list_.build({x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size()}, sys_.box);
+}
+
+void Simulation::update_spheres(const System& s) {
+  pool_->run([&](int t) {
+    const size_t nb = s.bodies.size();
+    const size_t lo = nb * t / pool_->size(), hi = nb * (t + 1) / pool_->size();
+    for (size_t i = lo; i < hi; ++i) {
+      const Body& b = s.bodies[i];
+      const BodyTemplate& tp = s.templates[b.templ];
+      const Vec3 v = (1.0 / tp.mass) * b.P;
+      const size_t first = body_first_[i];
+      if (!tp.rotates()) {
+        for (size_t k = 0; k < tp.positions.size(); ++k) {
+          const size_t j = first + k;
+          x_[j] = b.R.x; y_[j] = b.R.y; z_[j] = b.R.z;
+          ox_[j] = oy_[j] = oz_[j] = 0.0;
+          vx_[j] = v.x; vy_[j] = v.y; vz_[j] = v.z;
+        }
+        continue;
+      }
+      const Mat3 a = rotation(b.q);
+      const Vec3 omega = a * angular_velocity(body_angular_momentum(b), tp.inertia);
+      for (size_t k = 0; k < tp.positions.size(); ++k) {
+        const size_t j = first + k;
+        const Vec3 d = a * tp.positions[k];
+        const Vec3 vj = v + cross(omega, d);
+        ox_[j] = d.x; oy_[j] = d.y; oz_[j] = d.z;
+        x_[j] = b.R.x + d.x; y_[j] = b.R.y + d.y; z_[j] = b.R.z + d.z;
+        vx_[j] = vj.x; vy_[j] = vj.y; vz_[j] = vj.z;
+      }
+    }
+  });
+}
+
+void Simulation::compute_loads(const System& s, BodyLoads& loads) {
+  require(s.box > 2.0 * list_.max_cut(),
+          "step " + std::to_string(s.step) + ": the box (side " + std::to_string(s.box) +
+              ") has shrunk below twice the largest cutoff " + std::to_string(list_.max_cut()) +
+              "; use a larger tau_p or more bodies");
+  update_spheres(s);
+  const SphereCoords coords{x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size()};
+  if (list_.needs_rebuild(coords, s.box)) list_.build(coords, s.box);
+  PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), vx_.data(), vy_.data(), vz_.data(), s.box, s.step, par_.seed};
+  forces_.compute(in, list_, *pool_, out_);
+
+  const size_t nb = s.bodies.size();
+  loads.force.resize(nb);
+  loads.torque.resize(nb);
+  const double to_force = scale_.fixed_to_force;
+  pool_->run([&](int t) {
+    const size_t lo = nb * t / pool_->size(), hi = nb * (t + 1) / pool_->size();
+    for (size_t i = lo; i < hi; ++i) {
+      int128 sx = 0, sy = 0, sz = 0;
+      Vec3 torque;
+      for (uint32_t j = body_first_[i]; j < body_first_[i + 1]; ++j) {
+        sx += out_.fx[j];
+        sy += out_.fy[j];
+        sz += out_.fz[j];
+        const Vec3 f(static_cast<double>(out_.fx[j]) * to_force, static_cast<double>(out_.fy[j]) * to_force,
+                     static_cast<double>(out_.fz[j]) * to_force);
+        torque += cross(Vec3(ox_[j], oy_[j], oz_[j]), f);
+      }
+      loads.force[i] = Vec3(static_cast<double>(sx) * to_force, static_cast<double>(sy) * to_force,
+                            static_cast<double>(sz) * to_force);
+      loads.torque[i] = torque;
+    }
+  });
+  loads.virial = static_cast<double>(out_.virial) * scale_.fixed_to_energy;
+  loads.energy = par_.compute_energy ? static_cast<double>(out_.energy) * scale_.fixed_to_energy
+                                     : std::numeric_limits<double>::quiet_NaN();
+}
+
+void Simulation::step() {
+  last_pressure_ = advance(sys_, par_, loads_, [this](const System& s, BodyLoads& l) { compute_loads(s, l); });
+}
+
+uint64_t Simulation::run(uint64_t steps, const std::function<bool(uint64_t)>& progress, uint64_t progress_every) {
+  for (uint64_t k = 0; k < steps; ++k) {
+    step();
+    if (progress && progress_every > 0 && (k + 1) % progress_every == 0 && !progress(sys_.step)) return k + 1;
+  }
+  return steps;
+}
+
+Observables Simulation::observables() const {
+  Observables o;
+  o.step = sys_.step;
+  o.time = static_cast<double>(sys_.step) * par_.dt;
+  o.box = sys_.box;
+  o.volume = sys_.volume();
+  double vp = 0.0, k_trans2 = 0.0, k_rot2 = 0.0;
+  int rot_dof = 0;
+  bool volumes_known = true;
+  for (const Body& b : sys_.bodies) {
+    const BodyTemplate& t = sys_.templates[b.templ];
+    vp += t.particle_volume;
+    volumes_known = volumes_known && t.particle_volume > 0.0;
+    k_trans2 += norm2(b.P) / t.mass;
+    if (t.rotates()) {
+      const Vec3 L = body_angular_momentum(b);
+      k_rot2 += dot(L, angular_velocity(L, t.inertia));
+      rot_dof += t.rotational_dof();
+    }
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double nb = static_cast<double>(sys_.bodies.size());
+  o.packing_fraction = volumes_known ? vp / o.volume : nan;
+  o.temperature_trans = nb > 1 ? k_trans2 / (3.0 * nb - 3.0) : nan;
+  o.temperature_rot = rot_dof > 0 ? k_rot2 / rot_dof : nan;
+  o.pressure = last_pressure_;
+  o.kinetic = 0.5 * (k_trans2 + k_rot2);
+  o.potential = par_.compute_energy ? loads_.energy : nan;
+  o.virial = loads_.virial;
+  o.eta = sys_.eta;
+  o.extended_energy = o.kinetic + (par_.compute_energy ? loads_.energy : 0.0);
+  if (par_.constant_pressure)
+    o.extended_energy += par_.pressure * o.volume + 1.5 * nb * par_.kT * par_.tau_p * par_.tau_p * sys_.eta * sys_.eta;
+  return o;
+}
+
+uint64_t Simulation::state_hash() const {
+  StateHasher h;
+  h.add_u64(sys_.step);
+  h.add_double(sys_.box);
+  h.add_double(sys_.eta);
+  for (const Body& b : sys_.bodies) {
+    for (double v : {b.R.x, b.R.y, b.R.z, b.P.x, b.P.y, b.P.z, b.q.w, b.q.x, b.q.y, b.q.z, b.pi.w, b.pi.x, b.pi.y, b.pi.z})
+      h.add_double(v);
+  }
+  for (size_t i = 0; i < loads_.force.size(); ++i) {
+    for (double v : {loads_.force[i].x, loads_.force[i].y, loads_.force[i].z, loads_.torque[i].x, loads_.torque[i].y,
+                     loads_.torque[i].z})
+      h.add_double(v);
+  }
+  h.add_double(loads_.virial);
+  return h.value();
+}
+
+}  // namespace fpk

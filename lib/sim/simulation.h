@@ -1,0 +1,95 @@
+// A simulation: the state, its parameters and the machinery that advances it
+// (neighbour list, pair forces, integrator, threads). This is the one object the
+// C ABI and the CLI drive.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "force/fixed_point.h"
+#include "force/pair_forces.h"
+#include "integrate/integrator.h"
+#include "model/system.h"
+#include "neighbor/verlet_list.h"
+#include "parallel/thread_pool.h"
+#include "sim/params.h"
+
+namespace fpk {
+
+struct Observables {
+  uint64_t step = 0;
+  double time = 0.0;
+  double box = 0.0;
+  double volume = 0.0;
+  double packing_fraction = 0.0;  // sum of particle volumes / V; NaN if a template has no volume
+  double temperature_trans = 0.0; // sum P^2/M / (3 N - 3)
+  double temperature_rot = 0.0;   // sum L . omega / (rotational degrees of freedom); NaN if none
+  double pressure = 0.0;          // p(t) of SPEC section 4
+  double kinetic = 0.0;           // translational + rotational kinetic energy
+  double potential = 0.0;         // NaN unless Params::compute_energy
+  double virial = 0.0;
+  double eta = 0.0;
+  double extended_energy = 0.0;   // H = K + U + p_eq V + (3N/2) kT tau_p^2 eta^2 (constant pressure)
+};
+
+class Simulation {
+ public:
+  // Validates everything; throws fpk::Error naming the bad field.
+  Simulation(System system, Params params);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Runs steps; progress(step) is called every progress_every steps and may return false to stop early.
+  // Returns the number of steps done.
+  uint64_t run(uint64_t steps, const std::function<bool(uint64_t)>& progress = {}, uint64_t progress_every = 0);
+  void step();
+
+  const System& system() const { return sys_; }
+  const Params& params() const { return par_; }
+  Observables observables() const;
+  uint64_t state_hash() const;
+
+  double cutoff(int type_a, int type_b) const { return forces_.coeff(type_a, type_b).r_cut; }
+  double bh_diameter_of(int type) const;
+  const FixedPointScale& fixed_point_scale() const { return scale_; }
+  const VerletList& neighbour_list() const { return list_; }
+  const BodyLoads& loads() const { return loads_; }
+  // Fixed-point forces on the spheres at the last force evaluation.
+  const PairOutputs& sphere_forces() const { return out_; }
+
+  // Changing the thread count never changes results.
+  void set_threads(int threads);
+
+  // Versioned, checksummed binary checkpoint, written to path.tmp then renamed.
+  void save_checkpoint(const std::string& path) const;
+  // A restart continues bitwise-identically. threads > 0 overrides the saved thread count.
+  static std::unique_ptr<Simulation> load_checkpoint(const std::string& path, int threads = 0);
+
+ private:
+  Simulation(System system, Params params, const BodyLoads* restored);
+  void validate() const;
+  void configure();
+  void update_spheres(const System& s);
+  void compute_loads(const System& s, BodyLoads& loads);
+
+  System sys_;
+  Params par_;
+  FixedPointScale scale_;
+  std::unique_ptr<ThreadPool> pool_;
+  VerletList list_;
+  PairForces forces_;
+  PairOutputs out_;
+  BodyLoads loads_;
+  double last_pressure_ = 0.0;
+
+  // Sphere arrays, in body order: the sphere id (noise key, outputs) is the index.
+  std::vector<int32_t> sphere_body_, sphere_type_;
+  std::vector<uint32_t> body_first_;
+  std::vector<double> x_, y_, z_, ox_, oy_, oz_, vx_, vy_, vz_;
+};
+
+}  // namespace fpk

@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB FPK_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+add_executable(fpk_tests ${FPK_TEST_SOURCES})
+target_link_libraries(fpk_tests PRIVATE fillerpack_core GTest::gtest_main)
+target_compile_definitions(fpk_tests PRIVATE FPK_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+gtest_discover_tests(fpk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+add_test(NAME capi_c_smoke COMMAND fpk_capi_smoke ${PROJECT_SOURCE_DIR}/examples/quick_cubes.scene)
+add_executable(fpk_capi_smoke capi/capi_smoke.c)
+target_link_libraries(fpk_capi_smoke PRIVATE fillerpack)
+set_target_properties(fpk_capi_smoke PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)

@@ -1,0 +1,3 @@
+add_executable(fillerpack_cli cli/main.cpp)
+set_target_properties(fillerpack_cli PROPERTIES OUTPUT_NAME fillerpack)
+target_link_libraries(fillerpack_cli PRIVATE fillerpack_core)
