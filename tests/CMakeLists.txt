@@ -5,6 +5,7 @@ file(GLOB FPK_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_executable(fpk_tests ${FPK_TEST_SOURCES})
 target_link_libraries(fpk_tests PRIVATE fillerpack_core GTest::gtest_main)
+target_include_directories(fpk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fpk_tests PRIVATE FPK_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(fpk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 

@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+#include "io/hash.h"
+#include "support/test_scenes.h"
+
+namespace fpk {
+namespace {
+
+// SPEC section 5: the same scene and seed give bitwise the same state for any thread count,
+// any neighbour-list skin, and across a checkpoint and restart.
+const int kSteps = 2000;
+
+uint64_t run_hash(int threads, double skin) {
+  auto sim = test::make_sim(test::kCubeSphereNpt, "cube-sphere", threads, skin);
+  sim->run(kSteps);
+  return sim->state_hash();
+}
+
+TEST(Determinism, ThreadCountNeverChangesTheState) {
+  const uint64_t reference = run_hash(1, 0.3);
+  for (int threads : {2, 3, 4}) EXPECT_EQ(hex64(run_hash(threads, 0.3)), hex64(reference)) << threads << " threads";
+}
+
+TEST(Determinism, SkinNeverChangesTheState) {
+  auto a = test::make_sim(test::kCubeSphereNpt, "cube-sphere", 2, 0.3);
+  auto b = test::make_sim(test::kCubeSphereNpt, "cube-sphere", 2, 0.8);
+  a->run(kSteps);
+  b->run(kSteps);
+  EXPECT_EQ(hex64(a->state_hash()), hex64(b->state_hash()));
+  // The two runs really did use different rebuild schedules.
+  EXPECT_NE(a->neighbour_list().build_count(), b->neighbour_list().build_count());
+}
+
+TEST(Determinism, CheckpointRestartContinuesBitwise) {
+  char dir[] = "/tmp/fpk_ckpt_XXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  const std::string path = std::string(dir) + "/run.ckpt";
+  for (Integrator integ : {Integrator::NoSquishVerlet, Integrator::FinchamLeapfrog}) {
+    Scene sc = parse_scene(test::kCubeSphereNpt, "cube-sphere");
+    sc.params.integrator = integ;
+    Simulation straight(sc.system, sc.params);
+    straight.run(kSteps);
+    Simulation first(sc.system, sc.params);
+    first.run(kSteps / 2);
+    first.save_checkpoint(path);
+    std::unique_ptr<Simulation> resumed = Simulation::load_checkpoint(path, 3);
+    EXPECT_EQ(resumed->system().step, static_cast<uint64_t>(kSteps / 2));
+    EXPECT_EQ(hex64(resumed->state_hash()), hex64(first.state_hash()));
+    resumed->run(kSteps - kSteps / 2);
+    EXPECT_EQ(hex64(resumed->state_hash()), hex64(straight.state_hash()))
+        << "integrator " << static_cast<int>(integ);
+  }
+  std::remove(path.c_str());
+  rmdir(dir);
+}
+
+TEST(Determinism, TruncatedCheckpointIsRefused) {
+  char dir[] = "/tmp/fpk_ckpt_XXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  const std::string path = std::string(dir) + "/run.ckpt";
+  auto sim = test::make_sim(test::kCubeSphereNpt, "cube-sphere");
+  sim->run(10);
+  sim->save_checkpoint(path);
+  ASSERT_EQ(truncate(path.c_str(), 1000), 0);
+  try {
+    Simulation::load_checkpoint(path);
+    FAIL() << "a truncated checkpoint was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+  rmdir(dir);
+}
+
+}  // namespace
+}  // namespace fpk

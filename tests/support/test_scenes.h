@@ -1,0 +1,60 @@
+// Scenes shared by the determinism and golden tests and the golden tool.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "io/scene_file.h"
+#include "sim/simulation.h"
+
+namespace fpk::test {
+
+// Monodisperse soft spheres at constant pressure.
+inline const char* kSoftSpheresNpt = R"(
+n = 12
+sphere_type = s 1 1 1
+body = sphere s 512
+lattice_spacing = 1.45
+ensemble = npt
+p_star = 1
+tau_p = 2
+seed = 11
+)";
+
+// 125 of the paper's 26-sphere cubes at constant pressure.
+inline const char* kCubesNpt = R"(
+n = 12
+sphere_type = s 1 1 1
+body = cube 3 hollow s 125
+orientations = random
+lattice_spacing = 4.6
+ensemble = npt
+p_star = 10
+tau_p = 2
+seed = 12
+)";
+
+// A cube-sphere mixture at constant pressure.
+inline const char* kCubeSphereNpt = R"(
+n = 12
+sphere_type = c 1 1 1
+sphere_type = s 1 1 1
+body = cube 3 hollow c 27
+body = sphere s 100
+orientations = random
+lattice_spacing = 4.6
+ensemble = npt
+p_star = 5
+tau_p = 2
+seed = 13
+)";
+
+inline std::unique_ptr<Simulation> make_sim(const char* scene_text, const std::string& name, int threads = 1,
+                                            double skin = -1.0) {
+  Scene sc = parse_scene(scene_text, name);
+  sc.params.threads = threads;
+  if (skin >= 0.0) sc.params.skin = skin;
+  return std::make_unique<Simulation>(std::move(sc.system), std::move(sc.params));
+}
+
+}  // namespace fpk::test
