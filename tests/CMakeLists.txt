@@ -13,3 +13,7 @@ add_test(NAME capi_c_smoke COMMAND fpk_capi_smoke ${PROJECT_SOURCE_DIR}/examples
 add_executable(fpk_capi_smoke capi/capi_smoke.c)
 target_link_libraries(fpk_capi_smoke PRIVATE fillerpack)
 set_target_properties(fpk_capi_smoke PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+
+add_executable(fpk_golden golden_tool.cpp)
+target_link_libraries(fpk_golden PRIVATE fillerpack_core)
+target_include_directories(fpk_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,25 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "golden/golden_scenes.h"
+
+namespace fpk {
+namespace {
+
+// A golden hash changes only in a commit that says why; regenerate with
+//   ./build/tests/fpk_golden --regenerate tests/golden
+TEST(Golden, StateHashAfter500StepsMatchesThePinnedValue) {
+  for (const test::GoldenScene& g : test::golden_scenes()) {
+    const std::string file = std::string(FPK_GOLDEN_DIR) + "/" + g.name + ".hash";
+    std::ifstream in(file);
+    ASSERT_TRUE(in.good()) << "missing golden file " << file;
+    std::string pinned;
+    in >> pinned;
+    EXPECT_EQ(test::golden_hash(g), pinned) << "scene " << g.name << " (golden file " << file << ")";
+  }
+}
+
+}  // namespace
+}  // namespace fpk

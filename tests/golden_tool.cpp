@@ -1,0 +1,31 @@
+// Prints, or with --regenerate DIR rewrites, the golden state hashes of tests/golden.
+// A normal test run never rewrites them.
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "golden/golden_scenes.h"
+
+int main(int argc, char** argv) {
+  const bool regenerate = argc == 3 && !std::strcmp(argv[1], "--regenerate");
+  if (argc != 1 && !regenerate) {
+    std::fprintf(stderr, "usage: fpk_golden               print the current hashes\n"
+                         "       fpk_golden --regenerate DIR   rewrite DIR/<scene>.hash\n");
+    return 2;
+  }
+  for (const fpk::test::GoldenScene& g : fpk::test::golden_scenes()) {
+    const std::string h = fpk::test::golden_hash(g);
+    std::printf("%-20s %s\n", g.name, h.c_str());
+    if (regenerate) {
+      const std::string path = std::string(argv[2]) + "/" + g.name + ".hash";
+      std::ofstream out(path);
+      out << h << "\n";
+      if (!out) {
+        std::fprintf(stderr, "fpk_golden: cannot write %s\n", path.c_str());
+        return 1;
+      }
+    }
+  }
+  return 0;
+}
