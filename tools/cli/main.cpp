@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -26,6 +27,13 @@ const char* kUsage =
     "Units: the scene's own (reduced: k_B T, sigma, sphere mass). The summary gives the packing\n"
     "fraction (dimensionless) with a block-average error over the second half of the run.\n";
 
+long long parse_count(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || v < 0) throw fpk::Error("option " + option + ": '" + text + "' is not a count >= 0");
+  return v;
+}
+
 int run_scene(int argc, char** argv) {
   if (argc < 1) {
     std::fprintf(stderr, "fillerpack run: missing SCENE\n%s", kUsage);
@@ -42,8 +50,8 @@ int run_scene(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::printf("%s", kUsage);
       return 0;
-    } else if (a == "--threads") threads = std::stoll(need("a thread count"));
-    else if (a == "--steps") steps = std::stoll(need("a step count"));
+    } else if (a == "--threads") threads = parse_count(a, need("a thread count"));
+    else if (a == "--steps") steps = parse_count(a, need("a step count"));
     else if (a == "--checkpoint") checkpoint = need("a file name");
     else if (!a.empty() && a[0] == '-') throw fpk::Error("unknown option '" + a + "'");
     else if (scene_path.empty()) scene_path = a;
@@ -64,6 +72,7 @@ int run_scene(int argc, char** argv) {
                 sc.size_convention.c_str(), p.pressure / p.kT, p.tau_p);
   else
     std::printf("  constant volume\n");
+  std::fflush(stdout);
 
   std::vector<double> xi, pressure, t_trans, t_rot;
   const auto start = std::chrono::steady_clock::now();
