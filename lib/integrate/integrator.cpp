@@ -17,13 +17,17 @@ void barostat_kick(System& s, const Params& p, double pressure, double h) {
 
 double wrap(double x, double box) { return x - box * std::floor(x / box); }
 
+// The barostat flow over h with eta fixed, solved exactly: dR/dt = P/M + eta R, dP/dt = -eta P gives
+// R <- e^(x) R + h sinh(x)/x P/M and P <- e^(-x) P with x = eta h; the box side grows by e^(x).
 void drift(System& s, double h) {
   const double x = s.eta * h;
   const double grow = det_exp(x);
-  const double flow = h * det_expm1_over_x(x);
+  const double shrink = det_exp(-x);
+  const double flow = h * shrink * det_expm1_over_x(2.0 * x);  // h sinh(x) / x
   for (Body& b : s.bodies) {
     const double inv_m = 1.0 / s.templates[b.templ].mass;
     b.R = grow * b.R + (flow * inv_m) * b.P;
+    b.P = shrink * b.P;
   }
   s.box *= grow;
   for (Body& b : s.bodies) b.R = Vec3(wrap(b.R.x, s.box), wrap(b.R.y, s.box), wrap(b.R.z, s.box));

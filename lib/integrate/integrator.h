@@ -1,12 +1,15 @@
 // The equations of motion (SPEC section 4) and their two time-stepping schemes.
 //
-//   dR/dt = P/M + eta R          dP/dt = F_body          rigid rotation from the torque
+//   dR/dt = P/M + eta R          dP/dt = F_body - eta P   rigid rotation from the torque
 //   d eta/dt = V (p(t) - p_eq) / (tau_p^2 N k_B T)        dV/dt = 3 V eta
 //   p(t) = (sum_bodies P^2/M + W) / (3 V),   W the molecular virial
 //
-// The DPD pair forces are the only thermostat. With eta fixed over a drift, the
-// position flow is solved exactly: R <- e^(eta h) R + h phi(eta h) P/M with
-// phi(x) = (e^x - 1)/x, and the box side scales by e^(eta h) (bodies keep their shape).
+// The DPD pair forces are the only thermostat. The -eta P term (Hoover; Melchionna,
+// Ciccotti & Holian 1993) is not in SPEC section 4 as written, but without it
+// H = K + U + p_eq V + (3N/2) kT tau_p^2 eta^2 is not conserved (dH/dt = eta sum P^2/M)
+// and the bodies run hot at constant pressure (measured: T = 1.09 T_eq for 64 cubes at
+// p* = 5); with it H is conserved at kappa = 0 (tests/sim/test_energy_conservation.cpp).
+// With eta fixed over a drift the flow is solved exactly (see drift()); bodies keep their shape.
 //
 // NoSquishVerlet (default): eta half kick, P and pi half kicks, NO_SQUISH free
 // rotation, exact drift, new forces (DPD uses the half-step velocities), half kicks.
