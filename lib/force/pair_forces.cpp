@@ -35,6 +35,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   const uint32_t* offsets = list.offsets().data();
   const uint32_t* nbr = list.neighbours().data();
   const double box = in.box, inv_box = 1.0 / box;
+  const bool draw_noise = random_amplitude_ != 0.0;
 
   pool.run([&](int t) {
     ThreadState& ts = threads_[t];
@@ -61,7 +62,8 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
         const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
         const double rv = ex * (in.vel_x[i] - in.vel_x[j]) + ey * (in.vel_y[i] - in.vel_y[j]) +
                           ez * (in.vel_z[i] - in.vel_z[j]);
-        const double theta = pair_noise(in.seed, in.step, static_cast<uint32_t>(i), j);
+        // Without friction there is no noise either (lambda^2 = 2 kappa kT): skip the draw.
+        const double theta = draw_noise ? pair_noise(in.seed, in.step, static_cast<uint32_t>(i), j) : 0.0;
         const PairTerms pt = pair_terms(c, r, inv_r, rv, theta, kappa_, random_amplitude_);
         const double fmag = std::fabs(pt.total);
         if (!(fmag < scale_.max_pair_force)) {  // also catches NaN

@@ -187,10 +187,10 @@ void Simulation::update_spheres(const System& s) {
 }
 
 void Simulation::compute_loads(const System& s, BodyLoads& loads) {
-  require(s.box > 2.0 * list_.max_cut(),
-          "step " + std::to_string(s.step) + ": the box (side " + std::to_string(s.box) +
-              ") has shrunk below twice the largest cutoff " + std::to_string(list_.max_cut()) +
-              "; use a larger tau_p or more bodies");
+  if (!(s.box > 2.0 * list_.max_cut()))  // the message is only built when it is needed
+    throw Error("step " + std::to_string(s.step) + ": the box (side " + std::to_string(s.box) +
+                ") has shrunk below twice the largest cutoff " + std::to_string(list_.max_cut()) +
+                "; use a larger tau_p or more bodies");
   update_spheres(s);
   const SphereCoords coords{x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size()};
   if (list_.needs_rebuild(coords, s.box)) list_.build(coords, s.box);
