@@ -1,5 +1,6 @@
 #include "sim/simulation.h"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -13,6 +14,10 @@
 namespace fpk {
 
 namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite(const Quat& q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
@@ -209,11 +214,18 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
                      ") has shrunk below twice the largest cutoff " + std::to_string(list_.max_cut()) +
                      "; use a larger tau_p or more bodies");
   }
+  auto t0 = std::chrono::steady_clock::now();
   update_spheres(s);
+  times_.loads += seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
   const SphereCoords coords{x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size()};
   if (list_.needs_rebuild(coords, s.box)) list_.build(coords, s.box);
+  times_.neighbour += seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
   PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), vx_.data(), vy_.data(), vz_.data(), s.box, s.step, seed};
   forces.compute(in, list_, *pool_, out_);
+  times_.pair += seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
 
   const size_t nb = s.bodies.size();
   loads.force.resize(nb);
@@ -237,6 +249,7 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
       loads.torque[i] = torque;
     }
   });
+  times_.loads += seconds_since(t0);
   loads.virial = static_cast<double>(out_.virial) * scale_.fixed_to_energy;
   loads.energy = par_.compute_energy ? static_cast<double>(out_.energy) * scale_.fixed_to_energy
                                      : std::numeric_limits<double>::quiet_NaN();
@@ -244,8 +257,14 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
 
 void Simulation::step() {
   if (sys_.step == 0 && (!relax_.examined || relax_pending_)) relax_start();
+  const auto t0 = std::chrono::steady_clock::now();
   last_pressure_ = advance(sys_, par_, loads_, [this](const System& s, BodyLoads& l) { compute_loads(s, l); });
-  if (par_.guards && sys_.step % kGuardEvery == 0 && sys_.step > kGuardSettleSteps) check_guards();
+  if (par_.guards && sys_.step % kGuardEvery == 0 && sys_.step > kGuardSettleSteps) {
+    const auto tg = std::chrono::steady_clock::now();
+    check_guards();
+    times_.guards += seconds_since(tg);
+  }
+  times_.total += seconds_since(t0);
 }
 
 uint64_t Simulation::run(uint64_t steps, const std::function<bool(uint64_t)>& progress, uint64_t progress_every) {

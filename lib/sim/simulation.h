@@ -38,6 +38,16 @@ struct Observables {
   double extended_energy = 0.0;   // H = K + U + p_eq V + (3N/2) kT tau_p^2 eta^2 (constant pressure)
 };
 
+// Wall time spent in each phase of the steps run so far (seconds, steady clock). "Loads" is the
+// sphere update before the pair loop and the reduction to body forces and torques after it.
+struct PhaseTimes {
+  double neighbour = 0.0;  // rebuild checks and Verlet-list builds
+  double pair = 0.0;       // the pair loop (conservative, dissipative and random forces, virial)
+  double loads = 0.0;      // sphere positions and velocities from the bodies, forces and torques back
+  double guards = 0.0;     // the periodic guard checks (sim/guards.h)
+  double total = 0.0;      // whole steps; total - the others is the integrator
+};
+
 class Simulation {
  public:
   // Validates everything; throws fpk::Error naming the bad field.
@@ -79,6 +89,8 @@ class Simulation {
   // Fixed-point forces on the spheres at the last force evaluation.
   const PairOutputs& sphere_forces() const { return out_; }
 
+  const PhaseTimes& phase_times() const { return times_; }
+
   // Changing the thread count never changes results.
   void set_threads(int threads);
 
@@ -108,6 +120,7 @@ class Simulation {
   BodyLoads loads_;
   double last_pressure_ = 0.0;
   RelaxationReport relax_;
+  PhaseTimes times_;
   bool relax_pending_ = false;  // the start overlaps: loads are computed after the relaxation
 
   // Sphere arrays, in body order: the sphere id (noise key, outputs) is the index.
