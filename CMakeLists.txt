@@ -27,7 +27,9 @@ option(FPK_WERROR "Treat warnings as errors (CI)" OFF)
 option(FPK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Determinism contract (SPEC section 5): no FMA contraction, no fast-math, anywhere.
-add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+# -fno-math-errno only drops the errno side effect of sqrt (no program here reads errno after maths): the
+# compiler may then inline sqrt and vectorise it; the result stays the correctly rounded IEEE square root.
+add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno -Wall -Wextra)
 if(FPK_WERROR)
   add_compile_options(-Werror)
 endif()

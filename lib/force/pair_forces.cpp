@@ -3,8 +3,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "rng/philox.h"
-
 namespace fpk {
 
 void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kappa, double kT, double dt,
@@ -16,16 +14,38 @@ void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kapp
   scale_ = scale;
   compute_energy_ = compute_energy;
   threads_.assign(threads, ThreadState());
+  uniform_n_ = coeff_.empty() ? 0 : coeff_[0].n;
+  for (const PairCoeff& c : coeff_)
+    if (c.n != uniform_n_) uniform_n_ = 0;
 }
 
-void PairForces::record(ThreadState& ts, uint32_t i, uint32_t j, double r, double f) const {
-  if (!ts.failed || i < ts.bad_i || (i == ts.bad_i && j < ts.bad_j)) {
-    ts.failed = true;
-    ts.bad_i = i;
-    ts.bad_j = j;
-    ts.bad_r = r;
-    ts.bad_f = f;
+namespace {
+
+template <int N, bool kNoise, bool kOffsets>
+void range_kernel(const PairKernelArgs& a, size_t lo, size_t hi, PairKernelState& ts) {
+  pair_kernel_range<N, kNoise, false, kOffsets>(a, lo, hi, ts);
+}
+template <int N, bool kNoise, bool kOffsets>
+void range_kernel_energy(const PairKernelArgs& a, size_t lo, size_t hi, PairKernelState& ts) {
+  pair_kernel_range<N, kNoise, true, kOffsets>(a, lo, hi, ts);
+}
+
+template <int N>
+PairForces::RangeKernel pick(bool noise, bool offsets, bool energy) {
+  if (energy) {
+    if (noise) return offsets ? range_kernel_energy<N, true, true> : range_kernel_energy<N, true, false>;
+    return offsets ? range_kernel_energy<N, false, true> : range_kernel_energy<N, false, false>;
   }
+  if (noise) return offsets ? range_kernel<N, true, true> : range_kernel<N, true, false>;
+  return offsets ? range_kernel<N, false, true> : range_kernel<N, false, false>;
+}
+
+}  // namespace
+
+PairForces::RangeKernel PairForces::select_kernel(bool noise, bool offsets) const {
+  // The paper's exponent gets its own instance (pow_int unrolled); any other goes through the loop.
+  if (uniform_n_ == 12) return pick<12>(noise, offsets, compute_energy_);
+  return pick<0>(noise, offsets, compute_energy_);
 }
 
 void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPool& pool, PairOutputs& out) {
@@ -33,92 +53,66 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   const int nthreads = pool.size();
   const std::vector<size_t> bounds = list.partition(nthreads);
   const uint32_t* offsets = list.offsets().data();
-  const uint32_t* nbr = list.neighbours().data();
-  const double box = in.box, inv_box = 1.0 / box;
-  const bool draw_noise = random_amplitude_ != 0.0;
+
+  // Identity ids when the caller keeps spheres unsorted.
+  std::vector<uint32_t> identity;
+  const uint32_t* id = in.coords.id;
+  if (!id) {
+    identity.resize(n);
+    for (size_t i = 0; i < n; ++i) identity[i] = static_cast<uint32_t>(i);
+    id = identity.data();
+  }
+  bool offsets_used = false;
+  for (size_t i = 0; i < n && !offsets_used; ++i)
+    offsets_used = in.off_x[i] != 0.0 || in.off_y[i] != 0.0 || in.off_z[i] != 0.0;
+
+  const PairKernelArgs args{in.coords.x, in.coords.y, in.coords.z, in.off_x, in.off_y, in.off_z,
+                            in.vel_x, in.vel_y, in.vel_z, in.coords.type, id, offsets,
+                            list.neighbours().data(), coeff_.data(), ntypes_, in.box, 1.0 / in.box,
+                            in.seed, in.step, kappa_, random_amplitude_, scale_};
+  const RangeKernel kernel = select_kernel(random_amplitude_ != 0.0, offsets_used);
 
   pool.run([&](int t) {
     ThreadState& ts = threads_[t];
     ts.f.assign(3 * n, 0);
-    ts.virial = ts.energy = 0;
-    ts.heavy = 0;
-    ts.failed = false;
-    int64_t* f = ts.f.data();
-    for (size_t i = bounds[t]; i < bounds[t + 1]; ++i) {
-      const int ti = in.coords.type[i];
-      for (uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-        const uint32_t j = nbr[k];
-        const PairCoeff& c = coeff_[ti * ntypes_ + in.coords.type[j]];
-        double dx = in.coords.x[i] - in.coords.x[j];
-        double dy = in.coords.y[i] - in.coords.y[j];
-        double dz = in.coords.z[i] - in.coords.z[j];
-        dx -= box * std::floor(dx * inv_box + 0.5);
-        dy -= box * std::floor(dy * inv_box + 0.5);
-        dz -= box * std::floor(dz * inv_box + 0.5);
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (!(r2 < c.r_cut2)) continue;  // beyond the cutoff a pair contributes nothing at all
-        const double r = std::sqrt(r2);
-        const double inv_r = 1.0 / r;
-        const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
-        const double rv = ex * (in.vel_x[i] - in.vel_x[j]) + ey * (in.vel_y[i] - in.vel_y[j]) +
-                          ez * (in.vel_z[i] - in.vel_z[j]);
-        // Without friction there is no noise either (lambda^2 = 2 kappa kT): skip the draw.
-        const double theta = draw_noise ? pair_noise(in.seed, in.step, static_cast<uint32_t>(i), j) : 0.0;
-        const PairTerms pt = pair_terms(c, r, inv_r, rv, theta, kappa_, random_amplitude_);
-        const double fmag = std::fabs(pt.total);
-        if (!(fmag < scale_.max_pair_force)) {  // also catches NaN
-          record(ts, static_cast<uint32_t>(i), j, r, pt.total);
-          continue;
-        }
-        if (fmag > scale_.heavy_pair_force) ++ts.heavy;
-        const double s = pt.total * scale_.force_to_fixed;
-        const int64_t qx = static_cast<int64_t>(s * ex), qy = static_cast<int64_t>(s * ey),
-                      qz = static_cast<int64_t>(s * ez);
-        f[3 * i + 0] += qx;
-        f[3 * i + 1] += qy;
-        f[3 * i + 2] += qz;
-        f[3 * j + 0] -= qx;
-        f[3 * j + 1] -= qy;
-        f[3 * j + 2] -= qz;
-        // Molecular virial: the conservative pair force dotted with the separation of the two body
-        // centres. The DPD forces average to zero virial, but their instantaneous virial is white noise
-        // (variance ~ 1/dt) that would kick the barostat with no matching friction on eta (they act on
-        // peculiar velocities) and heat the system: 64 26-sphere cubes ran 9% hot with it.
-        const double cx = dx - in.off_x[i] + in.off_x[j];
-        const double cy = dy - in.off_y[i] + in.off_y[j];
-        const double cz = dz - in.off_z[i] + in.off_z[j];
-        const double w = pt.conservative * (cx * ex + cy * ey + cz * ez);
-        if (!(std::fabs(w) < scale_.max_pair_energy)) {
-          record(ts, static_cast<uint32_t>(i), j, r, pt.total);
-          continue;
-        }
-        ts.virial += to_fixed(w, scale_.energy_to_fixed);
-        if (compute_energy_) {
-          if (!(pt.energy < scale_.max_pair_energy)) {
-            record(ts, static_cast<uint32_t>(i), j, r, pt.total);
-            continue;
-          }
-          ts.energy += to_fixed(pt.energy, scale_.energy_to_fixed);
-        }
-      }
+    size_t capacity = 0;
+    for (size_t i = bounds[t]; i < bounds[t + 1]; ++i)
+      capacity = std::max<size_t>(capacity, offsets[i + 1] - offsets[i]);
+    if (ts.j.size() < capacity) {
+      ts.j.resize(capacity);
+      ts.c.resize(capacity);
+      ts.scratch.resize(8 * capacity);
     }
+    PairKernelState& k = ts.k;
+    k = PairKernelState();
+    k.f = ts.f.data();
+    k.j = ts.j.data();
+    k.c = ts.c.data();
+    const size_t cap = ts.j.size();
+    double* b = ts.scratch.data();
+    k.dx = b; k.dy = b + cap; k.dz = b + 2 * cap; k.r2 = b + 3 * cap;
+    k.total = b + 4 * cap; k.cons = b + 5 * cap; k.phi = b + 6 * cap; k.inv_r = b + 7 * cap;
+    kernel(args, bounds[t], bounds[t + 1], k);
   });
 
   int heavy = 0;
-  const ThreadState* bad = nullptr;
+  const PairKernelState* bad = nullptr;
   for (const ThreadState& ts : threads_) {
-    heavy += ts.heavy;
-    if (ts.failed && (!bad || ts.bad_i < bad->bad_i || (ts.bad_i == bad->bad_i && ts.bad_j < bad->bad_j)))
-      bad = &ts;
+    const PairKernelState& k = ts.k;
+    heavy += k.heavy;
+    if (k.failed && (!bad || k.bad_i < bad->bad_i || (k.bad_i == bad->bad_i && k.bad_j < bad->bad_j))) bad = &k;
   }
   if (bad || heavy >= kMaxHeavyPairsPerStep) {
+    std::vector<uint32_t> slot_of(n);
+    for (size_t s = 0; s < n; ++s) slot_of[id[s]] = static_cast<uint32_t>(s);
     std::ostringstream msg;
     msg << "fixed-point overflow at step " << in.step << ": ";
     if (bad) {
-      msg << "pair of spheres " << bad->bad_i << " (body " << in.coords.body[bad->bad_i] << ", type "
-          << in.coords.type[bad->bad_i] << ") and " << bad->bad_j << " (body " << in.coords.body[bad->bad_j]
-          << ", type " << in.coords.type[bad->bad_j] << ") at r = " << bad->bad_r << " has force " << bad->bad_f
-          << " (" << bad->bad_f / scale_.force_unit << " F0; limit 2^24 F0 = " << scale_.max_pair_force << ")";
+      const uint32_t si = slot_of[bad->bad_i], sj = slot_of[bad->bad_j];
+      msg << "pair of spheres " << bad->bad_i << " (body " << in.coords.body[si] << ", type " << in.coords.type[si]
+          << ") and " << bad->bad_j << " (body " << in.coords.body[sj] << ", type " << in.coords.type[sj]
+          << ") at r = " << bad->bad_r << " has force " << bad->bad_f << " (" << bad->bad_f / scale_.force_unit
+          << " F0; limit 2^24 F0 = " << scale_.max_pair_force << ")";
     } else {
       msg << heavy << " pairs have forces above 2^17 F0 = " << scale_.heavy_pair_force << " (limit "
           << kMaxHeavyPairsPerStep << " per step)";
@@ -132,8 +126,8 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   out.fz.resize(n);
   out.virial = out.energy = 0;
   for (const ThreadState& ts : threads_) {
-    out.virial += ts.virial;
-    out.energy += ts.energy;
+    out.virial += ts.k.virial;
+    out.energy += ts.k.energy;
   }
   pool.run([&](int t) {
     const size_t lo = n * t / nthreads, hi = n * (t + 1) / nthreads;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "force/fixed_point.h"
+#include "force/pair_kernel.h"
 #include "force/pair_law.h"
 #include "io/error.h"
 #include "neighbor/verlet_list.h"
@@ -30,13 +31,15 @@ struct PairInputs {
 };
 
 struct PairOutputs {
-  std::vector<int64_t> fx, fy, fz;  // fixed-point force on each sphere
+  std::vector<int64_t> fx, fy, fz;  // fixed-point force on each sphere slot (SphereCoords::id gives the sphere)
   int128 virial = 0;                // sum over pairs of (R_mu - R_nu) . f_ij, fixed point
   int128 energy = 0;                // sum over pairs of phi, fixed point (only if computed)
 };
 
 class PairForces {
  public:
+  using RangeKernel = void (*)(const PairKernelArgs&, size_t, size_t, PairKernelState&);
+
   void configure(std::vector<PairCoeff> coeff, int ntypes, double kappa, double kT, double dt,
                  const FixedPointScale& scale, bool compute_energy, int threads);
   const PairCoeff& coeff(int a, int b) const { return coeff_[a * ntypes_ + b]; }
@@ -47,15 +50,15 @@ class PairForces {
  private:
   struct ThreadState {
     std::vector<int64_t> f;  // 3 n, interleaved
-    int128 virial = 0, energy = 0;
-    int heavy = 0;
-    bool failed = false;
-    uint32_t bad_i = 0, bad_j = 0;
-    double bad_r = 0.0, bad_f = 0.0;
+    std::vector<uint32_t> j;
+    std::vector<uint16_t> c;
+    std::vector<double> scratch;  // the kernel's double buffers, 8 x capacity
+    PairKernelState k;
   };
-  void record(ThreadState& ts, uint32_t i, uint32_t j, double r, double f) const;
+  RangeKernel select_kernel(bool noise, bool offsets) const;
 
   std::vector<PairCoeff> coeff_;
+  int uniform_n_ = 0;  // the exponent of every pair, or 0 if they differ
   int ntypes_ = 0;
   double kappa_ = 0.0, random_amplitude_ = 0.0;
   FixedPointScale scale_;

@@ -6,12 +6,12 @@
 
 #include "force/fixed_point.h"
 #include "io/error.h"
+#include "parallel/thread_pool.h"
 
 namespace fpk {
 
 namespace {
 inline double wrap_fraction(double s) { return s - std::floor(s); }
-inline double min_image(double d, double box, double inv_box) { return d - box * std::floor(d * inv_box + 0.5); }
 }  // namespace
 
 void VerletList::configure(std::vector<double> cut, int ntypes, double skin) {
@@ -27,86 +27,172 @@ void VerletList::configure(std::vector<double> cut, int ntypes, double skin) {
   ref_box_ = 0.0;
 }
 
-void VerletList::build(const SphereCoords& s, double box) {
+int VerletList::cells_per_side(double box, size_t n) const {
+  // Cells at least list_range wide, but never many more than spheres: a huge, nearly empty box (or a
+  // corrupt one) must not allocate gigabytes. Larger cells only add candidates, never drop a pair.
+  const double by_range = box / (max_cut_ + skin_);
+  const double cap = std::max(3.0, std::ceil(2.0 * std::cbrt(static_cast<double>(n))));
+  if (!(by_range >= 0.0)) throw Error("neighbour list: box side " + std::to_string(box) + " is not a positive number");
+  const int cells = static_cast<int>(std::min(by_range, cap));
+  return cells < 3 ? 0 : cells;  // fewer than 3: a 27-cell stencil would count pairs twice
+}
+
+void VerletList::fill_grid(const std::vector<double>& frac, size_t n, CellGrid& g) const {
+  const int cells = g.side;
+  const size_t ncell = static_cast<size_t>(cells) * cells * cells;
+  g.head.assign(ncell + 1, 0);
+  g.cell_of.resize(n);
+  g.sorted.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    int c[3];
+    for (int k = 0; k < 3; ++k) {
+      c[k] = static_cast<int>(frac[3 * i + k] * cells);
+      if (c[k] >= cells) c[k] = cells - 1;
+    }
+    g.cell_of[i] = static_cast<uint32_t>((c[0] * cells + c[1]) * cells + c[2]);
+    ++g.head[g.cell_of[i] + 1];
+  }
+  for (size_t c = 0; c < ncell; ++c) g.head[c + 1] += g.head[c];
+  std::vector<uint32_t> fill(g.head.begin(), g.head.end() - 1);
+  for (size_t i = 0; i < n; ++i) g.sorted[fill[g.cell_of[i]]++] = static_cast<uint32_t>(i);
+}
+
+void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order) const {
   const size_t n = s.count;
   const double inv_box = 1.0 / box;
-  const double list_range = max_cut_ + skin_;
+  CellGrid g;
+  g.side = std::max(1, cells_per_side(box, n));
+  std::vector<double> frac(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    frac[3 * i + 0] = wrap_fraction(s.x[i] * inv_box);
+    frac[3 * i + 1] = wrap_fraction(s.y[i] * inv_box);
+    frac[3 * i + 2] = wrap_fraction(s.z[i] * inv_box);
+  }
+  for (double f : frac)
+    if (!std::isfinite(f)) {
+      order.resize(n);
+      for (size_t i = 0; i < n; ++i) order[i] = static_cast<uint32_t>(i);  // build() reports the sphere
+      return;
+    }
+  fill_grid(frac, n, g);
+  order = g.sorted;
+}
+
+void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
+  const size_t n = s.count;
+  const double inv_box = 1.0 / box;
   ref_s_.resize(3 * n);
+  // (the list is built from these fractional positions)
   for (size_t i = 0; i < n; ++i) {
     ref_s_[3 * i + 0] = wrap_fraction(s.x[i] * inv_box);
     ref_s_[3 * i + 1] = wrap_fraction(s.y[i] * inv_box);
     ref_s_[3 * i + 2] = wrap_fraction(s.z[i] * inv_box);
   }
   for (size_t k = 0; k < 3 * n; ++k)
-    if (!std::isfinite(ref_s_[k]))
-      throw Error("neighbour list: sphere " + std::to_string(k / 3) + " has a non-finite position (box " +
-                  std::to_string(box) + ")");
+    if (!std::isfinite(ref_s_[k])) {
+      const size_t slot = k / 3;
+      throw Error("neighbour list: sphere " + std::to_string(s.id ? s.id[slot] : slot) +
+                  " has a non-finite position (box " + std::to_string(box) + ")");
+    }
   ref_box_ = box;
   ++builds_;
 
-  std::vector<uint32_t> degree(n, 0);
-  offsets_.assign(n + 1, 0);
-  neighbours_.clear();
-  auto consider = [&](size_t i, size_t j) {
-    if (s.body[i] == s.body[j]) return;
-    const double dx = min_image(s.x[i] - s.x[j], box, inv_box);
-    const double dy = min_image(s.y[i] - s.y[j], box, inv_box);
-    const double dz = min_image(s.z[i] - s.z[j], box, inv_box);
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 < list_cut2_[s.type[i] * ntypes_ + s.type[j]]) {
-      neighbours_.push_back(static_cast<uint32_t>(j));
-      ++degree[i];
-      ++degree[j];
+  grid_.side = cells_per_side(box, n);
+  if (grid_.side > 0) fill_grid(ref_s_, n, grid_);
+  const int cells = grid_.side;
+
+  // When the slots are already in cell order (the simulation sorts them just before a build), every slot
+  // of a lower cell is a lower slot: those cells hold no candidate j > i and are skipped, halving the work.
+  bool cell_ordered = cells > 0;
+  for (size_t k = 0; k < n && cell_ordered; ++k) cell_ordered = grid_.sorted[k] == k;
+
+  // Candidates of slot i: the slots j > i of its 27 cells (or all j > i without a grid). Distances come from
+  // the wrapped fractional positions: the list only has to be a superset of the pairs within r_c + skin.
+  // The inner loop writes every candidate and advances the end only for accepted ones (no branch to
+  // mispredict); `out` always has room for the next cell's candidates.
+  const double* frac = ref_s_.data();
+  const double box2 = box * box;
+  auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used) {
+    const int32_t bi = s.body[i];
+    const double sxi = frac[3 * i], syi = frac[3 * i + 1], szi = frac[3 * i + 2];
+    const double* cut2 = &list_cut2_[s.type[i] * ntypes_];
+    auto scan = [&](const uint32_t* js, size_t count) {
+      if (out.size() < used + count) out.resize(2 * (used + count));
+      uint32_t* o = out.data() + used;
+      size_t m = 0;
+      for (size_t k = 0; k < count; ++k) {
+        const uint32_t j = js[k];
+        double dx = sxi - frac[3 * j], dy = syi - frac[3 * j + 1], dz = szi - frac[3 * j + 2];
+        dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
+        dy -= static_cast<double>((dy > 0.5) - (dy < -0.5));
+        dz -= static_cast<double>((dz > 0.5) - (dz < -0.5));
+        const double r2 = (dx * dx + dy * dy + dz * dz) * box2;
+        o[m] = j;
+        m += (j > i) & (s.body[j] != bi) & (r2 < cut2[s.type[j]]);
+      }
+      used += m;
+    };
+    if (cells == 0) {
+      std::vector<uint32_t> all(n - i - 1);
+      for (size_t j = i + 1; j < n; ++j) all[j - i - 1] = static_cast<uint32_t>(j);
+      scan(all.data(), all.size());
+      return;
     }
+    const uint32_t ci = grid_.cell_of[i];
+    const int cz = static_cast<int>(ci % cells);
+    const int cy = static_cast<int>((ci / cells) % cells);
+    const int cx = static_cast<int>(ci / (static_cast<size_t>(cells) * cells));
+    for (int ox = -1; ox <= 1; ++ox)
+      for (int oy = -1; oy <= 1; ++oy)
+        for (int oz = -1; oz <= 1; ++oz) {
+          const int nx = (cx + ox + cells) % cells, ny = (cy + oy + cells) % cells, nz = (cz + oz + cells) % cells;
+          const size_t c = (static_cast<size_t>(nx) * cells + ny) * cells + nz;
+          if (cell_ordered && c < ci) continue;
+          scan(grid_.sorted.data() + grid_.head[c], grid_.head[c + 1] - grid_.head[c]);
+        }
   };
 
-  // Cells at least list_range wide, but never many more than spheres: a huge, nearly empty box (or a
-  // corrupt one) must not allocate gigabytes. Larger cells only add candidates, never drop a pair.
-  const double by_range = box / list_range;
-  const double cap = std::max(3.0, std::ceil(2.0 * std::cbrt(static_cast<double>(n))));
-  if (!(by_range >= 0.0)) throw Error("neighbour list: box side " + std::to_string(box) + " is not a positive number");
-  const int cells = static_cast<int>(std::min(by_range, cap));
-  if (cells < 3) {
-    // Too few cells for a 27-cell stencil without double counting: all pairs.
-    for (size_t i = 0; i < n; ++i) {
-      for (size_t j = i + 1; j < n; ++j) consider(i, j);
-      offsets_[i + 1] = static_cast<uint32_t>(neighbours_.size());
+  // Each thread lists a contiguous range of slots into its own piece; the pieces are joined in order,
+  // so the list is the same for any thread count.
+  const int parts = pool ? pool->size() : 1;
+  part_neighbours_.resize(parts);
+  part_used_.assign(parts, 0);
+  offsets_.assign(n + 1, 0);
+  auto build_part = [&](int t) {
+    std::vector<uint32_t>& piece = part_neighbours_[t];  // keeps its size from the previous build
+    size_t used = 0;
+    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
+    for (size_t i = lo; i < hi; ++i) {
+      collect(i, piece, used);
+      offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global below
     }
-  } else {
-    const size_t ncell = static_cast<size_t>(cells) * cells * cells;
-    std::vector<uint32_t> head(ncell + 1, 0), cell_of(n), sorted(n);
-    for (size_t i = 0; i < n; ++i) {
-      int c[3];
-      for (int k = 0; k < 3; ++k) {
-        c[k] = static_cast<int>(ref_s_[3 * i + k] * cells);
-        if (c[k] >= cells) c[k] = cells - 1;
-      }
-      cell_of[i] = static_cast<uint32_t>((c[0] * cells + c[1]) * cells + c[2]);
-      ++head[cell_of[i] + 1];
-    }
-    for (size_t c = 0; c < ncell; ++c) head[c + 1] += head[c];
-    std::vector<uint32_t> fill(head.begin(), head.end() - 1);
-    for (size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
+    part_used_[t] = used;
+  };
+  if (pool) pool->run(build_part);
+  else build_part(0);
+  size_t total = 0;
+  for (int t = 0; t < parts; ++t) total += part_used_[t];
+  if (total >= (size_t{1} << 32))
+    throw Error("neighbour list: " + std::to_string(total) + " pairs within r_c + skin exceed 2^32");
+  neighbours_.resize(total);
+  size_t base = 0;
+  for (int t = 0; t < parts; ++t) {
+    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
+    for (size_t i = lo; i < hi; ++i) offsets_[i + 1] += static_cast<uint32_t>(base);
+    std::copy(part_neighbours_[t].begin(), part_neighbours_[t].begin() + part_used_[t], neighbours_.begin() + base);
+    base += part_used_[t];
+  }
 
-    for (size_t i = 0; i < n; ++i) {
-      const int cz = static_cast<int>(cell_of[i] % cells);
-      const int cy = static_cast<int>((cell_of[i] / cells) % cells);
-      const int cx = static_cast<int>(cell_of[i] / (static_cast<size_t>(cells) * cells));
-      for (int ox = -1; ox <= 1; ++ox)
-        for (int oy = -1; oy <= 1; ++oy)
-          for (int oz = -1; oz <= 1; ++oz) {
-            const int nx = (cx + ox + cells) % cells, ny = (cy + oy + cells) % cells, nz = (cz + oz + cells) % cells;
-            const size_t c = (static_cast<size_t>(nx) * cells + ny) * cells + nz;
-            for (uint32_t k = head[c]; k < head[c + 1]; ++k)
-              if (sorted[k] > i) consider(i, sorted[k]);
-          }
-      offsets_[i + 1] = static_cast<uint32_t>(neighbours_.size());
-    }
+  std::vector<uint32_t> degree(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    degree[i] += offsets_[i + 1] - offsets_[i];
+    for (uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) ++degree[neighbours_[k]];
   }
   for (size_t i = 0; i < n; ++i)
     if (degree[i] >= static_cast<uint32_t>(kMaxNeighboursPerSphere))
-      throw Error("neighbour list: sphere " + std::to_string(i) + " has " + std::to_string(degree[i]) +
-                  " neighbours within r_c + skin (limit " + std::to_string(kMaxNeighboursPerSphere) +
+      throw Error("neighbour list: sphere " + std::to_string(s.id ? s.id[i] : i) + " has " +
+                  std::to_string(degree[i]) + " neighbours within r_c + skin (limit " +
+                  std::to_string(kMaxNeighboursPerSphere) +
                   "): the system is far too dense or the cutoff far too large");
 }
 

@@ -1,6 +1,11 @@
 // Neighbour search: a cell list builds a Verlet list with a skin, holding each
-// pair of spheres from different bodies once (under the smaller index), and the
+// pair of spheres from different bodies once (under the smaller slot), and the
 // list is rebuilt only when some sphere may have moved more than half the skin.
+//
+// Spheres live in "slots". The simulation keeps its sphere arrays sorted by cell
+// (spatial_order(), applied at every rebuild), so the spheres a pair loop visits
+// together also sit together in memory; SphereCoords::id maps a slot back to the
+// sphere id that keys the pair noise and names spheres in messages.
 //
 // Motion is measured in fractional coordinates s = r / L, so a change of the box
 // counts as motion: with delta = L0 max|s - s0| since the build at box L0, a pair
@@ -23,14 +28,19 @@ struct SphereCoords {
   const int32_t* body;
   const int32_t* type;
   size_t count;
+  const uint32_t* id;  // sphere id of each slot; nullptr: slot = id
 };
+
+class ThreadPool;
 
 class VerletList {
  public:
   // cut[a * ntypes + b] is the interaction cutoff r_c,ab; max_cut its largest value.
   void configure(std::vector<double> cut, int ntypes, double skin);
 
-  void build(const SphereCoords& s, double box);
+  void build(const SphereCoords& s, double box, ThreadPool* pool = nullptr);
+  // The slots in cell order (stable within a cell): order[k] is the slot that should move to slot k.
+  void spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order) const;
   bool needs_rebuild(const SphereCoords& s, double box) const;
 
   // Pairs (i, neighbours[k]) for k in [offsets[i], offsets[i+1]), neighbours[k] > i.
@@ -49,7 +59,18 @@ class VerletList {
   int ntypes_ = 0;
   double skin_ = 0.0;
   double max_cut_ = 0.0;
+  struct CellGrid {
+    int side = 0;                        // cells per box side; 0: too few cells, all pairs are candidates
+    std::vector<uint32_t> head, sorted;  // slots of cell c: sorted[head[c] .. head[c+1])
+    std::vector<uint32_t> cell_of;
+  };
+  int cells_per_side(double box, size_t n) const;
+  void fill_grid(const std::vector<double>& frac, size_t n, CellGrid& g) const;
+
   std::vector<uint32_t> offsets_, neighbours_;
+  std::vector<std::vector<uint32_t>> part_neighbours_;  // per-thread pieces of a parallel build
+  std::vector<size_t> part_used_;
+  CellGrid grid_;
   std::vector<double> ref_s_;  // fractional positions at the last build
   double ref_box_ = 0.0;
   uint64_t builds_ = 0;

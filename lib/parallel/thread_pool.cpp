@@ -1,6 +1,26 @@
 #include "parallel/thread_pool.h"
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 namespace fpk {
+
+namespace {
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+// About 100 us of spinning before a worker sleeps: longer than the gap between the run() calls of one
+// step, short enough that an idle pool does not burn a core.
+constexpr int kSpinRounds = 20000;
+
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
@@ -9,7 +29,8 @@ ThreadPool::ThreadPool(int threads) {
 ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
+    stop_.store(true);
+    generation_.fetch_add(1);
   }
   start_cv_.notify_all();
   for (std::thread& t : workers_) t.join();
@@ -20,35 +41,38 @@ void ThreadPool::run(const std::function<void(int)>& task) {
     task(0);
     return;
   }
+  task_ = &task;
+  pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
   {
+    // The lock orders the publication against a worker that is about to sleep (it re-checks the
+    // generation under the same lock), so no wake-up is lost.
     std::lock_guard<std::mutex> lock(mutex_);
-    task_ = &task;
-    pending_ = static_cast<int>(workers_.size());
-    ++generation_;
+    generation_.fetch_add(1, std::memory_order_release);
   }
-  start_cv_.notify_all();
+  if (sleepers_.load(std::memory_order_acquire) > 0) start_cv_.notify_all();
   task(0);
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_cv_.wait(lock, [this] { return pending_ == 0; });
+  while (pending_.load(std::memory_order_acquire) != 0) cpu_relax();
   task_ = nullptr;
 }
 
 void ThreadPool::worker_loop(int index) {
   unsigned long seen = 0;
   for (;;) {
-    const std::function<void(int)>* task;
-    {
+    int spins = 0;
+    while (generation_.load(std::memory_order_acquire) == seen && spins < kSpinRounds) {
+      cpu_relax();
+      ++spins;
+    }
+    if (generation_.load(std::memory_order_acquire) == seen) {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      task = task_;
+      sleepers_.fetch_add(1);
+      start_cv_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
+      sleepers_.fetch_sub(1);
     }
-    (*task)(index);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) done_cv_.notify_one();
-    }
+    seen = generation_.load(std::memory_order_acquire);
+    if (stop_.load()) return;
+    (*task_)(index);
+    pending_.fetch_sub(1, std::memory_order_acq_rel);
   }
 }
 

@@ -1,8 +1,14 @@
 // A fixed set of std::thread workers that run one task per thread and wait for
 // all of them. Work is partitioned by the caller into fixed index ranges, and all
 // shared sums are integers, so the number of threads never changes a result.
+//
+// A step calls run() several times, each a few tens of microseconds of work at
+// N = 4000: waking a worker through a condition variable costs about as much.
+// Workers therefore spin on an atomic generation counter for a while (with a
+// pause instruction) before they fall back to sleeping on the condition variable.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -29,11 +35,12 @@ class ThreadPool {
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
-  std::condition_variable start_cv_, done_cv_;
+  std::condition_variable start_cv_;
   const std::function<void(int)>* task_ = nullptr;
-  unsigned long generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<unsigned long> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<int> sleepers_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace fpk

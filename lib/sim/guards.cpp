@@ -79,8 +79,9 @@ ContactScan scan_contacts(const SphereCoords& coords, double box, const VerletLi
         if (!(r2 < forces.coeff(ti, tj).r_cut2)) continue;
         ++count;
         const int a = ti < tj ? ti : tj, c = ti < tj ? tj : ti;
-        const uint32_t lo = static_cast<uint32_t>(i) < j ? static_cast<uint32_t>(i) : j;
-        const uint32_t hi = static_cast<uint32_t>(i) < j ? j : static_cast<uint32_t>(i);
+        const uint32_t idi = coords.id ? coords.id[i] : static_cast<uint32_t>(i);
+        const uint32_t idj = coords.id ? coords.id[j] : j;
+        const uint32_t lo = idi < idj ? idi : idj, hi = idi < idj ? idj : idi;
         Best& e = b[a * nt + c];
         if (r2 < e.r2 || (r2 == e.r2 && before(lo, hi, e.i, e.j))) e = Best{r2, lo, hi};
       }

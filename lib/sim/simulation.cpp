@@ -41,7 +41,7 @@ Simulation::Simulation(System system, Params params, const BodyLoads* restored)
   validate();
   configure();
   update_spheres(sys_);
-  list_.build({x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size()}, sys_.box);
+  rebuild_neighbours(sys_.box);
   if (restored) {
     loads_ = *restored;
   } else if (sys_.step == 0 && examine_start() &&
@@ -157,6 +157,9 @@ void Simulation::configure() {
   }
   body_first_.push_back(static_cast<uint32_t>(sphere_body_.size()));
   const size_t n = sphere_body_.size();
+  slot_id_.resize(n);
+  slot_of_.resize(n);
+  for (size_t i = 0; i < n; ++i) slot_id_[i] = slot_of_[i] = static_cast<uint32_t>(i);
   for (std::vector<double>* v : {&x_, &y_, &z_, &ox_, &oy_, &oz_, &vx_, &vy_, &vz_}) v->assign(n, 0.0);
 }
 
@@ -165,7 +168,7 @@ void Simulation::set_threads(int threads) {
   par_.threads = threads;
   configure();
   update_spheres(sys_);
-  list_.build({x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size()}, sys_.box);
+  rebuild_neighbours(sys_.box);
 }
 
 void Simulation::update_spheres(const System& s) {
@@ -179,7 +182,7 @@ void Simulation::update_spheres(const System& s) {
       const size_t first = body_first_[i];
       if (!tp.rotates()) {
         for (size_t k = 0; k < tp.positions.size(); ++k) {
-          const size_t j = first + k;
+          const size_t j = slot_of_[first + k];
           x_[j] = b.R.x; y_[j] = b.R.y; z_[j] = b.R.z;
           ox_[j] = oy_[j] = oz_[j] = 0.0;
           vx_[j] = v.x; vy_[j] = v.y; vz_[j] = v.z;
@@ -189,7 +192,7 @@ void Simulation::update_spheres(const System& s) {
       const Mat3 a = rotation(b.q);
       const Vec3 omega = a * angular_velocity(body_angular_momentum(b), tp.inertia);
       for (size_t k = 0; k < tp.positions.size(); ++k) {
-        const size_t j = first + k;
+        const size_t j = slot_of_[first + k];
         const Vec3 d = a * tp.positions[k];
         const Vec3 vj = v + cross(omega, d);
         ox_[j] = d.x; oy_[j] = d.y; oz_[j] = d.z;
@@ -203,7 +206,30 @@ void Simulation::update_spheres(const System& s) {
 void Simulation::compute_loads(const System& s, BodyLoads& loads) { compute_loads_with(s, loads, forces_, par_.seed); }
 
 SphereCoords Simulation::coords() const {
-  return {x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size()};
+  return {x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size(), slot_id_.data()};
+}
+
+void Simulation::rebuild_neighbours(double box) {
+  // Sorting never changes a result (integer force sums, noise keyed by sphere id); it only puts the spheres
+  // a pair loop visits together next to each other in memory.
+  std::vector<uint32_t> order;
+  list_.spatial_order(coords(), box, order);
+  const size_t n = order.size();
+  std::vector<double> tmp(n);
+  for (std::vector<double>* v : {&x_, &y_, &z_, &ox_, &oy_, &oz_, &vx_, &vy_, &vz_}) {
+    for (size_t k = 0; k < n; ++k) tmp[k] = (*v)[order[k]];
+    v->swap(tmp);
+  }
+  std::vector<int32_t> itmp(n);
+  for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_}) {
+    for (size_t k = 0; k < n; ++k) itmp[k] = (*v)[order[k]];
+    v->swap(itmp);
+  }
+  std::vector<uint32_t> ids(n);
+  for (size_t k = 0; k < n; ++k) ids[k] = slot_id_[order[k]];
+  slot_id_.swap(ids);
+  for (size_t k = 0; k < n; ++k) slot_of_[slot_id_[k]] = static_cast<uint32_t>(k);
+  list_.build(coords(), box, pool_.get());
 }
 
 void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForces& forces, uint64_t seed) {
@@ -218,8 +244,8 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
   update_spheres(s);
   times_.loads += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  const SphereCoords coords{x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size()};
-  if (list_.needs_rebuild(coords, s.box)) list_.build(coords, s.box);
+  if (list_.needs_rebuild(coords(), s.box)) rebuild_neighbours(s.box);
+  const SphereCoords coords = this->coords();
   times_.neighbour += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), vx_.data(), vy_.data(), vz_.data(), s.box, s.step, seed};
@@ -236,7 +262,8 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
     for (size_t i = lo; i < hi; ++i) {
       int128 sx = 0, sy = 0, sz = 0;
       Vec3 torque;
-      for (uint32_t j = body_first_[i]; j < body_first_[i + 1]; ++j) {
+      for (uint32_t id = body_first_[i]; id < body_first_[i + 1]; ++id) {
+        const uint32_t j = slot_of_[id];
         sx += out_.fx[j];
         sy += out_.fy[j];
         sz += out_.fz[j];

@@ -86,8 +86,9 @@ class Simulation {
   const FixedPointScale& fixed_point_scale() const { return scale_; }
   const VerletList& neighbour_list() const { return list_; }
   const BodyLoads& loads() const { return loads_; }
-  // Fixed-point forces on the spheres at the last force evaluation.
+  // Fixed-point forces on the sphere slots at the last force evaluation; slot_ids()[k] is the sphere in slot k.
   const PairOutputs& sphere_forces() const { return out_; }
+  const std::vector<uint32_t>& slot_ids() const { return slot_id_; }
 
   const PhaseTimes& phase_times() const { return times_; }
 
@@ -109,6 +110,7 @@ class Simulation {
   void check_guards();
   bool examine_start();  // scans the start; true if a relaxation is due (then relax_pending_)
   SphereCoords coords() const;
+  void rebuild_neighbours(double box);  // sorts the slots by cell, then builds the Verlet list
 
   System sys_;
   Params par_;
@@ -123,9 +125,12 @@ class Simulation {
   PhaseTimes times_;
   bool relax_pending_ = false;  // the start overlaps: loads are computed after the relaxation
 
-  // Sphere arrays, in body order: the sphere id (noise key, outputs) is the index.
-  std::vector<int32_t> sphere_body_, sphere_type_;
+  // Sphere ids run in body order (body_first_); the id keys the pair noise and names spheres in messages.
+  // The per-sphere arrays below are indexed by slot, kept in cell order (rebuild_neighbours()) so that
+  // neighbours are near each other in memory: slot_id_[slot] is the id, slot_of_[id] the slot.
   std::vector<uint32_t> body_first_;
+  std::vector<uint32_t> slot_id_, slot_of_;
+  std::vector<int32_t> sphere_body_, sphere_type_;
   std::vector<double> x_, y_, z_, ox_, oy_, oz_, vx_, vy_, vz_;
 };
 

@@ -13,7 +13,7 @@ namespace {
 struct Cloud {
   std::vector<double> x, y, z;
   std::vector<int32_t> body, type;
-  SphereCoords coords() const { return {x.data(), y.data(), z.data(), body.data(), type.data(), x.size()}; }
+  SphereCoords coords() const { return {x.data(), y.data(), z.data(), body.data(), type.data(), x.size(), nullptr}; }
 };
 
 Cloud random_cloud(size_t n, double box, uint64_t seed) {

@@ -90,7 +90,7 @@ TEST(Guards, TemperatureAndTimeStepLimits) {
   Scene sc = parse_scene(kSpheres, "s");
   Simulation sim(sc.system, sc.params);
   const ContactScan scan = sim.contact_scan();
-  SphereCoords coords{nullptr, nullptr, nullptr, nullptr, nullptr, 0};
+  SphereCoords coords{nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr};
   System s = sc.system;
   s.step = 2000;
   EXPECT_NO_THROW(guard_periodic(s, sc.params, scan, coords, 1.1, 189, 0.0, 0));
@@ -105,7 +105,7 @@ TEST(Guards, TemperatureAndTimeStepLimits) {
   big.dt = 0.5;
   std::vector<int32_t> body(sc.system.bodies.size()), type(sc.system.bodies.size(), 0);
   for (size_t i = 0; i < body.size(); ++i) body[i] = static_cast<int32_t>(i);
-  const SphereCoords bc{nullptr, nullptr, nullptr, body.data(), type.data(), body.size()};
+  const SphereCoords bc{nullptr, nullptr, nullptr, body.data(), type.data(), body.size(), nullptr};
   try {
     guard_periodic(s, big, scan, bc, 1.0, 189, 0.0, 0);
     FAIL() << "expected a GuardError";
