@@ -46,6 +46,22 @@ target_include_directories(fillerpack_core PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(fillerpack_core PUBLIC Threads::Threads)
 target_compile_definitions(fillerpack_core PUBLIC FPK_VERSION_STRING="${PROJECT_VERSION}")
 
+# The pair kernel is also compiled for x86-64-v3 (AVX2) and x86-64-v4 (AVX-512) and picked at run time
+# (lib/force/pair_kernel.h): the same bits, wider vectors. FPK_KERNEL_ISA=generic turns this off.
+set(FPK_KERNEL_ISA "auto" CACHE STRING "Pair kernels: auto (x86-64 multi-versioned) or generic")
+include(CheckCXXCompilerFlag)
+if(FPK_KERNEL_ISA STREQUAL "auto" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  foreach(level 3 4)
+    check_cxx_compiler_flag(-march=x86-64-v${level} FPK_HAVE_MARCH_X86_64_V${level})
+    if(FPK_HAVE_MARCH_X86_64_V${level})
+      set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/force/pair_kernel_x86_v${level}.cpp PROPERTIES
+        COMPILE_OPTIONS "-march=x86-64-v${level};-mtune=generic" COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
+      set_property(SOURCE ${PROJECT_SOURCE_DIR}/lib/force/pair_kernel_select.cpp APPEND PROPERTY
+        COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
+    endif()
+  endforeach()
+endif()
+
 add_subdirectory(capi)
 add_subdirectory(tools)
 include(cmake/install.cmake)

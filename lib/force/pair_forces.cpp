@@ -5,6 +5,11 @@
 
 namespace fpk {
 
+namespace {
+// Pairs per batch of the kernel: enough for many full vectors, few enough to stay in L1 (13 arrays x 256).
+constexpr size_t kPairBatch = 256;
+}  // namespace
+
 void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kappa, double kT, double dt,
                            const FixedPointScale& scale, bool compute_energy, int threads) {
   coeff_ = std::move(coeff);
@@ -17,35 +22,6 @@ void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kapp
   uniform_n_ = coeff_.empty() ? 0 : coeff_[0].n;
   for (const PairCoeff& c : coeff_)
     if (c.n != uniform_n_) uniform_n_ = 0;
-}
-
-namespace {
-
-template <int N, bool kNoise, bool kOffsets>
-void range_kernel(const PairKernelArgs& a, size_t lo, size_t hi, PairKernelState& ts) {
-  pair_kernel_range<N, kNoise, false, kOffsets>(a, lo, hi, ts);
-}
-template <int N, bool kNoise, bool kOffsets>
-void range_kernel_energy(const PairKernelArgs& a, size_t lo, size_t hi, PairKernelState& ts) {
-  pair_kernel_range<N, kNoise, true, kOffsets>(a, lo, hi, ts);
-}
-
-template <int N>
-PairForces::RangeKernel pick(bool noise, bool offsets, bool energy) {
-  if (energy) {
-    if (noise) return offsets ? range_kernel_energy<N, true, true> : range_kernel_energy<N, true, false>;
-    return offsets ? range_kernel_energy<N, false, true> : range_kernel_energy<N, false, false>;
-  }
-  if (noise) return offsets ? range_kernel<N, true, true> : range_kernel<N, true, false>;
-  return offsets ? range_kernel<N, false, true> : range_kernel<N, false, false>;
-}
-
-}  // namespace
-
-PairForces::RangeKernel PairForces::select_kernel(bool noise, bool offsets) const {
-  // The paper's exponent gets its own instance (pow_int unrolled); any other goes through the loop.
-  if (uniform_n_ == 12) return pick<12>(noise, offsets, compute_energy_);
-  return pick<0>(noise, offsets, compute_energy_);
 }
 
 void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPool& pool, PairOutputs& out) {
@@ -66,32 +42,43 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   for (size_t i = 0; i < n && !offsets_used; ++i)
     offsets_used = in.off_x[i] != 0.0 || in.off_y[i] != 0.0 || in.off_z[i] != 0.0;
 
-  const PairKernelArgs args{in.coords.x, in.coords.y, in.coords.z, in.off_x, in.off_y, in.off_z,
+  const PairKernelArgs args{in.coords.x, in.coords.y, in.coords.z, offsets_used ? in.off_x : nullptr,
+                            offsets_used ? in.off_y : nullptr, offsets_used ? in.off_z : nullptr,
                             in.vel_x, in.vel_y, in.vel_z, in.coords.type, id, offsets,
                             list.neighbours().data(), coeff_.data(), ntypes_, in.box, 1.0 / in.box,
-                            in.seed, in.step, kappa_, random_amplitude_, scale_};
-  const RangeKernel kernel = select_kernel(random_amplitude_ != 0.0, offsets_used);
+                            in.seed, in.step, kappa_, random_amplitude_,
+                            scale_.force_to_fixed, scale_.energy_to_fixed, scale_.max_pair_force,
+                            scale_.heavy_pair_force, scale_.max_pair_energy};
+  // Without friction there is no noise either (lambda^2 = 2 kappa kT): no draws.
+  const PairRangeKernel kernel = pair_kernel_for(uniform_n_, random_amplitude_ != 0.0, ntypes_ == 1);
 
   pool.run([&](int t) {
     ThreadState& ts = threads_[t];
     ts.f.assign(3 * n, 0);
-    size_t capacity = 0;
+    size_t longest = 0;
     for (size_t i = bounds[t]; i < bounds[t + 1]; ++i)
-      capacity = std::max<size_t>(capacity, offsets[i + 1] - offsets[i]);
-    if (ts.j.size() < capacity) {
-      ts.j.resize(capacity);
-      ts.c.resize(capacity);
-      ts.scratch.resize(8 * capacity);
+      longest = std::max<size_t>(longest, offsets[i + 1] - offsets[i]);
+    const size_t capacity = kPairBatch + longest;
+    if (ts.ints.size() < PairKernelState::kBatchInts * capacity) {
+      ts.ints.resize(PairKernelState::kBatchInts * capacity);
+      ts.doubles.resize(PairKernelState::kBatchDoubles * capacity);
     }
     PairKernelState& k = ts.k;
     k = PairKernelState();
     k.f = ts.f.data();
-    k.j = ts.j.data();
-    k.c = ts.c.data();
-    const size_t cap = ts.j.size();
-    double* b = ts.scratch.data();
-    k.dx = b; k.dy = b + cap; k.dz = b + 2 * cap; k.r2 = b + 3 * cap;
-    k.total = b + 4 * cap; k.cons = b + 5 * cap; k.phi = b + 6 * cap; k.inv_r = b + 7 * cap;
+    k.batch_capacity = capacity;
+    k.max_count = longest;
+    k.sum_energy = compute_energy_;
+    uint32_t* u = ts.ints.data();
+    for (uint32_t** p : {&k.bi, &k.bj, &k.bc}) {
+      *p = u;
+      u += capacity;
+    }
+    double* b = ts.doubles.data();
+    for (double** p : {&k.dx, &k.dy, &k.dz, &k.r2, &k.ex, &k.ey, &k.ez, &k.total, &k.cons, &k.phi}) {
+      *p = b;
+      b += capacity;
+    }
     kernel(args, bounds[t], bounds[t + 1], k);
   });
 

@@ -38,7 +38,6 @@ struct PairOutputs {
 
 class PairForces {
  public:
-  using RangeKernel = void (*)(const PairKernelArgs&, size_t, size_t, PairKernelState&);
 
   void configure(std::vector<PairCoeff> coeff, int ntypes, double kappa, double kT, double dt,
                  const FixedPointScale& scale, bool compute_energy, int threads);
@@ -50,12 +49,10 @@ class PairForces {
  private:
   struct ThreadState {
     std::vector<int64_t> f;  // 3 n, interleaved
-    std::vector<uint32_t> j;
-    std::vector<uint16_t> c;
-    std::vector<double> scratch;  // the kernel's double buffers, 8 x capacity
+    std::vector<uint32_t> ints;     // the kernel's batch arrays
+    std::vector<double> doubles;
     PairKernelState k;
   };
-  RangeKernel select_kernel(bool noise, bool offsets) const;
 
   std::vector<PairCoeff> coeff_;
   int uniform_n_ = 0;  // the exponent of every pair, or 0 if they differ

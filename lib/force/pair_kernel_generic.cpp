@@ -1,0 +1,16 @@
+// The pair kernel compiled for the baseline instruction set.
+#include <cmath>
+
+#include "force/pair_kernel.h"
+
+#if 1
+namespace {
+#include "force/pair_kernel_impl.h"
+}  // namespace
+
+namespace fpk {
+PairRangeKernel pair_kernel_generic(int uniform_n, bool noise, bool one_type) {
+  return kernel_for(uniform_n, noise, one_type);
+}
+}  // namespace fpk
+#endif

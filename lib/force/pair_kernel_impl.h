@@ -1,0 +1,236 @@
+// The inner pair loop, included by pair_kernel_{generic,x86_v3,x86_v4}.cpp, each
+// compiled for its own instruction set. Everything here has internal linkage
+// (the includer wraps it in an anonymous namespace), so no function compiled for
+// a wider ISA can stand in for the baseline one at link time.
+//
+// Per sphere i, five passes, so that the costly ones have no branches and vectorise:
+//   1. separations to all list neighbours (vector);
+//   2. the indices of the pairs inside their cutoff, compacted (scalar, branch-free);
+//   3. for those pairs: r, rhat, pair noise, the force law (vector);
+//   4. fixed-point conversion, range checks, sums into the thread's integer buffers (scalar).
+// The arithmetic of a pair is exactly that of pair_terms() (pair_law.h) and
+// pair_noise() (rng/philox.h) and the sums are integers, so the passes change no
+// bit of the result; tests/force/test_pair_kernel.cpp checks that.
+// The includer includes <cmath> and force/pair_kernel.h before the anonymous namespace.
+
+inline void record_bad_pair(fpk::PairKernelState& ts, uint32_t a, uint32_t b, double r, double f) {
+  const uint32_t i = a < b ? a : b, j = a < b ? b : a;
+  if (!ts.failed || i < ts.bad_i || (i == ts.bad_i && j < ts.bad_j)) {
+    ts.failed = true;
+    ts.bad_i = i;
+    ts.bad_j = j;
+    ts.bad_r = r;
+    ts.bad_f = f;
+  }
+}
+
+// x^n for 0 <= n < 512 in nine fixed steps: the same products in the same order as fpk::pow_int (the first
+// factor is 1.0 * b, exact), with the bit tests as selects, so a loop over pairs with any exponents vectorises.
+inline double pow_runtime(double x, int n) {
+  double r = 1.0, b = x;
+#pragma GCC unroll 9
+  for (int bit = 0; bit < 9; ++bit) {
+    const double rb = r * b;
+    r = (n >> bit) & 1 ? rb : r;
+    b = b * b;
+  }
+  return r;
+}
+
+// Philox4x32-10 of (step, lo, hi) under the seed, reduced to a uniform of unit variance: fpk::pair_noise, with
+// the rounds written out so that a loop over pairs vectorises.
+inline __attribute__((always_inline)) void philox_round(uint32_t& c0, uint32_t& c1, uint32_t& c2, uint32_t& c3,
+                                                        uint32_t k0, uint32_t k1) {
+  const uint64_t p0 = static_cast<uint64_t>(0xD2511F53u) * c0;
+  const uint64_t p1 = static_cast<uint64_t>(0xCD9E8D57u) * c2;
+  const uint32_t n0 = static_cast<uint32_t>(p1 >> 32) ^ c1 ^ k0, n1 = static_cast<uint32_t>(p1);
+  const uint32_t n2 = static_cast<uint32_t>(p0 >> 32) ^ c3 ^ k1, n3 = static_cast<uint32_t>(p0);
+  c0 = n0;
+  c1 = n1;
+  c2 = n2;
+  c3 = n3;
+}
+
+inline __attribute__((always_inline)) double noise_of(uint64_t seed, uint64_t step, uint32_t a, uint32_t b) {
+  uint32_t c0 = static_cast<uint32_t>(step), c1 = static_cast<uint32_t>(step >> 32);
+  uint32_t c2 = a < b ? a : b, c3 = a < b ? b : a;
+  uint32_t k0 = static_cast<uint32_t>(seed), k1 = static_cast<uint32_t>(seed >> 32);
+  // Ten rounds, the key bumped between them, written out: a loop here would stop the vectoriser.
+#define FPK_PHILOX_BUMPED_ROUND \
+  k0 += 0x9E3779B9u;            \
+  k1 += 0xBB67AE85u;            \
+  philox_round(c0, c1, c2, c3, k0, k1);
+  philox_round(c0, c1, c2, c3, k0, k1);
+  FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
+  FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
+  FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
+#undef FPK_PHILOX_BUMPED_ROUND
+  const uint64_t k = ((static_cast<uint64_t>(c0) << 32) | c1) >> 11;
+  const int64_t j = static_cast<int64_t>(2 * k + 1) - (int64_t{1} << 53);
+  return static_cast<double>(j) * 0x1p-53 * 1.7320508075688772;
+}
+
+inline int64_t fixed_of(double x, double scale) { return static_cast<int64_t>(x * scale); }
+
+// The pairs inside their cutoff, collected over several spheres i so that the force pass runs over enough
+// of them to fill vectors (a sphere has only ~6 at the paper's densities, fewer than one AVX-512 vector).
+struct Batch {
+  uint32_t *i, *j, *c;
+  double *dx, *dy, *dz, *r2, *ex, *ey, *ez, *total, *cons, *phi;
+};
+
+// The force law for pairs [0, m) of the batch: exactly pair_terms() of pair_law.h, lane by lane.
+template <int N, bool kNoise, bool kOneType>
+void batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m) {
+  const fpk::PairCoeff* coeff = a.coeff;
+  const double* __restrict vx = a.vx;
+  const double* __restrict vy = a.vy;
+  const double* __restrict vz = a.vz;
+  const uint32_t* __restrict id = a.id;
+  const uint32_t* __restrict BI = b.i;
+  const uint32_t* __restrict BJ = b.j;
+  const uint32_t* __restrict BC = b.c;
+  const double* __restrict DX = b.dx;
+  const double* __restrict DY = b.dy;
+  const double* __restrict DZ = b.dz;
+  const double* __restrict R2 = b.r2;
+  double* __restrict EX = b.ex;
+  double* __restrict EY = b.ey;
+  double* __restrict EZ = b.ez;
+  double* __restrict TOT = b.total;
+  double* __restrict CONS = b.cons;
+  double* __restrict PHI = b.phi;
+  const double kappa = a.kappa, amp = a.random_amplitude;
+  const uint64_t seed = a.seed, step = a.step;
+#pragma GCC ivdep
+  for (size_t q = 0; q < m; ++q) {
+    const uint32_t i = BI[q], j = BJ[q];
+    const fpk::PairCoeff& c = coeff[kOneType ? 0 : BC[q]];
+    const double r = std::sqrt(R2[q]);
+    const double inv_r = 1.0 / r;
+    const double ex = DX[q] * inv_r, ey = DY[q] * inv_r, ez = DZ[q] * inv_r;
+    const double rv = ex * (vx[i] - vx[j]) + ey * (vy[i] - vy[j]) + ez * (vz[i] - vz[j]);
+    const double theta = kNoise ? noise_of(seed, step, id[i], id[j]) : 0.0;
+    // With N a constant, the selects and unused squarings of pow_runtime fold away.
+    const double sr_n = pow_runtime(c.sigma * inv_r, N > 0 ? N : c.n);
+    const double fc = (N > 0 ? N : c.n) * c.epsilon * sr_n * inv_r;
+    const double w_r = 1.0 - r * c.inv_r_cut;
+    const double fd = -kappa * w_r * w_r * rv;
+    const double fr = amp * w_r * theta;
+    EX[q] = ex;
+    EY[q] = ey;
+    EZ[q] = ez;
+    CONS[q] = fc;
+    TOT[q] = fc + fd + fr;
+    PHI[q] = c.epsilon * sr_n;  // always (one multiply), so the loop has no branch
+  }
+}
+
+// Fixed-point conversion, range checks and integer sums of pairs [0, m) of the batch.
+inline void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, bool energy, fpk::PairKernelState& ts) {
+  int64_t* f = ts.f;
+  const bool offsets = a.ox != nullptr;
+  for (size_t q = 0; q < m; ++q) {
+    const uint32_t i = b.i[q], j = b.j[q];
+    const double total = b.total[q];
+    const double fmag = std::fabs(total);
+    if (!(fmag < a.max_pair_force)) {  // also catches NaN
+      record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), total);
+      continue;
+    }
+    ts.heavy += fmag > a.heavy_pair_force;
+    const double ex = b.ex[q], ey = b.ey[q], ez = b.ez[q];
+    const double s = total * a.force_to_fixed;
+    const int64_t qx = static_cast<int64_t>(s * ex), qy = static_cast<int64_t>(s * ey),
+                  qz = static_cast<int64_t>(s * ez);
+    f[3 * i + 0] += qx;
+    f[3 * i + 1] += qy;
+    f[3 * i + 2] += qz;
+    f[3 * j + 0] -= qx;
+    f[3 * j + 1] -= qy;
+    f[3 * j + 2] -= qz;
+    // Molecular virial: the conservative pair force dotted with the separation of the two body
+    // centres. The DPD forces average to zero virial, but their instantaneous virial is white noise
+    // (variance ~ 1/dt) that would kick the barostat with no matching friction on eta (they act on
+    // peculiar velocities) and heat the system: 64 26-sphere cubes ran 9% hot with it.
+    double cx = b.dx[q], cy = b.dy[q], cz = b.dz[q];
+    if (offsets) {
+      cx = cx - a.ox[i] + a.ox[j];
+      cy = cy - a.oy[i] + a.oy[j];
+      cz = cz - a.oz[i] + a.oz[j];
+    }
+    const double w = b.cons[q] * (cx * ex + cy * ey + cz * ez);
+    if (!(std::fabs(w) < a.max_pair_energy)) {
+      record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), total);
+      continue;
+    }
+    ts.virial += fixed_of(w, a.energy_to_fixed);
+    if (energy) {
+      if (!(b.phi[q] < a.max_pair_energy)) {
+        record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), total);
+        continue;
+      }
+      ts.energy += fixed_of(b.phi[q], a.energy_to_fixed);
+    }
+  }
+}
+
+// N > 0: every pair has exponent N; N = 0: each pair its own. kOneType: a single sphere type, one coefficient.
+template <int N, bool kNoise, bool kOneType>
+void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::PairKernelState& ts) {
+  const double box = a.box, inv_box = a.inv_box;
+  const int nt = a.ntypes;
+  const fpk::PairCoeff* coeff = a.coeff;
+  const double* __restrict x = a.x;
+  const double* __restrict y = a.y;
+  const double* __restrict z = a.z;
+  const Batch b{ts.bi, ts.bj, ts.bc, ts.dx, ts.dy, ts.dz, ts.r2, ts.ex, ts.ey, ts.ez, ts.total, ts.cons, ts.phi};
+  const bool energy = ts.sum_energy;
+  const size_t flush_at = ts.batch_capacity - ts.max_count;  // room for one more sphere's list
+  const double cut2_one = coeff[0].r_cut2;
+  size_t m = 0;
+  for (size_t i = lo; i < hi; ++i) {
+    const double xi = x[i], yi = y[i], zi = z[i];
+    const int ti = a.type[i];
+    const uint32_t* js = a.nbr + a.offsets[i];
+    const size_t count = a.offsets[i + 1] - a.offsets[i];
+    // Separations (minimum image as in the rest of the code), compacted: every candidate is written, the
+    // end advances only past those inside their cutoff. Beyond its cutoff a pair contributes nothing at all.
+    for (size_t k = 0; k < count; ++k) {
+      const uint32_t j = js[k];
+      double dx = xi - x[j];
+      double dy = yi - y[j];
+      double dz = zi - z[j];
+      dx -= box * std::floor(dx * inv_box + 0.5);
+      dy -= box * std::floor(dy * inv_box + 0.5);
+      dz -= box * std::floor(dz * inv_box + 0.5);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const uint32_t c = kOneType ? 0u : static_cast<uint32_t>(ti * nt + a.type[j]);
+      b.i[m] = static_cast<uint32_t>(i);
+      b.j[m] = j;
+      if (!kOneType) b.c[m] = c;
+      b.dx[m] = dx;
+      b.dy[m] = dy;
+      b.dz[m] = dz;
+      b.r2[m] = r2;
+      m += r2 < (kOneType ? cut2_one : coeff[c].r_cut2);
+    }
+    if (m >= flush_at || i + 1 == hi) {
+      batch_forces<N, kNoise, kOneType>(a, b, m);
+      batch_sums(a, b, m, energy, ts);
+      m = 0;
+    }
+  }
+}
+
+template <int N>
+fpk::PairRangeKernel pick_kernel(bool noise, bool one_type) {
+  if (noise) return one_type ? pair_kernel_range<N, true, true> : pair_kernel_range<N, true, false>;
+  return one_type ? pair_kernel_range<N, false, true> : pair_kernel_range<N, false, false>;
+}
+
+// The paper's exponent gets its own instance (pow unrolled to four multiplications); any other goes through
+// pow_runtime.
+inline fpk::PairRangeKernel kernel_for(int uniform_n, bool noise, bool one_type) {
+  return uniform_n == 12 ? pick_kernel<12>(noise, one_type) : pick_kernel<0>(noise, one_type);
+}

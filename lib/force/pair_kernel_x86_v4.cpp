@@ -1,0 +1,16 @@
+// The pair kernel compiled for x86-64-v4 (CMake sets -march for this file on x86-64).
+#include <cmath>
+
+#include "force/pair_kernel.h"
+
+#if defined(FPK_KERNEL_X86_V4)
+namespace {
+#include "force/pair_kernel_impl.h"
+}  // namespace
+
+namespace fpk {
+PairRangeKernel pair_kernel_x86_v4(int uniform_n, bool noise, bool one_type) {
+  return kernel_for(uniform_n, noise, one_type);
+}
+}  // namespace fpk
+#endif
