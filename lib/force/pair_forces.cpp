@@ -1,12 +1,14 @@
 #include "force/pair_forces.h"
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
+#include <type_traits>
 
 namespace fpk {
 
 namespace {
-// Pairs per batch of the kernel: enough for many full vectors, few enough to stay in L1 (13 arrays x 256).
+// Pairs per batch of the kernel: enough for many full vectors, few enough to stay in L1 (~85 B per pair).
 constexpr size_t kPairBatch = 256;
 }  // namespace
 
@@ -50,7 +52,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
                             scale_.force_to_fixed, scale_.energy_to_fixed, scale_.max_pair_force,
                             scale_.heavy_pair_force, scale_.max_pair_energy};
   // Without friction there is no noise either (lambda^2 = 2 kappa kT): no draws.
-  const PairRangeKernel kernel = pair_kernel_for(uniform_n_, random_amplitude_ != 0.0, ntypes_ == 1);
+  const PairRangeKernel kernel = pair_kernel_for(uniform_n_, random_amplitude_ != 0.0, ntypes_ == 1, offsets_used, compute_energy_);
 
   pool.run([&](int t) {
     ThreadState& ts = threads_[t];
@@ -59,26 +61,25 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
     for (size_t i = bounds[t]; i < bounds[t + 1]; ++i)
       longest = std::max<size_t>(longest, offsets[i + 1] - offsets[i]);
     const size_t capacity = kPairBatch + longest;
-    if (ts.ints.size() < PairKernelState::kBatchInts * capacity) {
-      ts.ints.resize(PairKernelState::kBatchInts * capacity);
-      ts.doubles.resize(PairKernelState::kBatchDoubles * capacity);
-    }
+    // One block, each array 64-byte aligned (a multiple of 8 entries): the force pass uses full vectors.
+    const size_t stride = (capacity + 7) / 8 * 8;
+    if (ts.batch.size() < stride * PairKernelState::kBatchBytesPerPair + 64)
+      ts.batch.assign(stride * PairKernelState::kBatchBytesPerPair + 64, 0);
     PairKernelState& k = ts.k;
     k = PairKernelState();
     k.f = ts.f.data();
     k.batch_capacity = capacity;
     k.max_count = longest;
-    k.sum_energy = compute_energy_;
-    uint32_t* u = ts.ints.data();
-    for (uint32_t** p : {&k.bi, &k.bj, &k.bc}) {
-      *p = u;
-      u += capacity;
-    }
-    double* b = ts.doubles.data();
-    for (double** p : {&k.dx, &k.dy, &k.dz, &k.r2, &k.ex, &k.ey, &k.ez, &k.total, &k.cons, &k.phi}) {
-      *p = b;
-      b += capacity;
-    }
+    unsigned char* p = ts.batch.data();
+    p += (64 - reinterpret_cast<uintptr_t>(p) % 64) % 64;
+    auto take = [&](auto*& ptr, size_t bytes) {
+      ptr = reinterpret_cast<std::remove_reference_t<decltype(ptr)>>(p);
+      p += stride * bytes;
+    };
+    take(k.dx, 8); take(k.dy, 8); take(k.dz, 8); take(k.r2, 8);
+    take(k.qx, 8); take(k.qy, 8); take(k.qz, 8); take(k.qw, 8); take(k.qe, 8);
+    take(k.bi, 4); take(k.bj, 4); take(k.bc, 4);
+    take(k.bad, 1);
     kernel(args, bounds[t], bounds[t + 1], k);
   });
 

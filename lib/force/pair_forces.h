@@ -49,8 +49,7 @@ class PairForces {
  private:
   struct ThreadState {
     std::vector<int64_t> f;  // 3 n, interleaved
-    std::vector<uint32_t> ints;     // the kernel's batch arrays
-    std::vector<double> doubles;
+    std::vector<unsigned char> batch;  // the kernel's batch arrays, one block
     PairKernelState k;
   };
 

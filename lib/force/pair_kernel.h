@@ -42,18 +42,19 @@ struct PairKernelState {
   // The batch of pairs inside their cutoff (pair_kernel_impl.h): batch_capacity entries per array, and
   // at least max_count (the longest list of one sphere in the thread's range) more than the flush point.
   size_t batch_capacity = 0, max_count = 0;
-  bool sum_energy = false;
   uint32_t *bi = nullptr, *bj = nullptr, *bc = nullptr;
   double *dx = nullptr, *dy = nullptr, *dz = nullptr, *r2 = nullptr;
-  double *ex = nullptr, *ey = nullptr, *ez = nullptr, *total = nullptr, *cons = nullptr, *phi = nullptr;
-  static constexpr int kBatchDoubles = 10;  // double arrays above
-  static constexpr int kBatchInts = 3;      // uint32_t arrays above
+  int64_t *qx = nullptr, *qy = nullptr, *qz = nullptr, *qw = nullptr, *qe = nullptr;
+  uint8_t* bad = nullptr;
+  // bytes per batch entry: 3 uint32_t, 4 double, 5 int64_t, 1 uint8_t
+  static constexpr size_t kBatchBytesPerPair = 3 * 4 + 4 * 8 + 5 * 8 + 1;
 };
 
 using PairRangeKernel = void (*)(const PairKernelArgs&, size_t lo, size_t hi, PairKernelState&);
 
-// uniform_n: the exponent of every pair, or 0 when they differ; one_type: the scene has one sphere type.
-PairRangeKernel pair_kernel_for(int uniform_n, bool noise, bool one_type);
+// uniform_n: the exponent of every pair, or 0 when they differ; one_type: the scene has one sphere type;
+// offsets: some sphere sits off its body's centre (the virial needs them); energy: sum the potential energy.
+PairRangeKernel pair_kernel_for(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
 // The instruction set of the kernel pair_kernel_for() picks on this CPU ("x86-64-v4", ...).
 const char* pair_kernel_isa();
 

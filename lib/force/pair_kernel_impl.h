@@ -76,17 +76,54 @@ inline int64_t fixed_of(double x, double scale) { return static_cast<int64_t>(x 
 // of them to fill vectors (a sphere has only ~6 at the paper's densities, fewer than one AVX-512 vector).
 struct Batch {
   uint32_t *i, *j, *c;
-  double *dx, *dy, *dz, *r2, *ex, *ey, *ez, *total, *cons, *phi;
+  double *dx, *dy, *dz, *r2;
+  int64_t *qx, *qy, *qz, *qw, *qe;  // fixed-point force components, virial and energy of each pair
+  uint8_t* bad;                     // the pair left the fixed-point range (or is NaN)
 };
 
-// The force law for pairs [0, m) of the batch: exactly pair_terms() of pair_law.h, lane by lane.
-template <int N, bool kNoise, bool kOneType>
-void batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m) {
+// One pair: exactly pair_terms() of pair_law.h with the noise of fpk::pair_noise.
+struct PairEval {
+  double ex, ey, ez, sr_n, fc, total;
+};
+
+// The state a pair's force reads besides its separation (copied to locals so the vectoriser sees no aliasing).
+struct PairReads {
+  const double *vx, *vy, *vz;
+  const uint32_t* id;
+  uint64_t seed, step;
+  double kappa, random_amplitude;
+};
+
+template <int N, bool kNoise>
+inline __attribute__((always_inline)) PairEval eval_pair(const PairReads& a, const fpk::PairCoeff& c, uint32_t i,
+                                                         uint32_t j, double dx, double dy, double dz, double r2) {
+  const double r = std::sqrt(r2);
+  const double inv_r = 1.0 / r;
+  const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
+  const double rv = ex * (a.vx[i] - a.vx[j]) + ey * (a.vy[i] - a.vy[j]) + ez * (a.vz[i] - a.vz[j]);
+  const double theta = kNoise ? noise_of(a.seed, a.step, a.id[i], a.id[j]) : 0.0;
+  // With N a constant, the selects and unused squarings of pow_runtime fold away.
+  const double sr_n = pow_runtime(c.sigma * inv_r, N > 0 ? N : c.n);
+  const double fc = (N > 0 ? N : c.n) * c.epsilon * sr_n * inv_r;
+  const double w_r = 1.0 - r * c.inv_r_cut;
+  const double fd = -a.kappa * w_r * w_r * rv;
+  const double fr = a.random_amplitude * w_r * theta;
+  return {ex, ey, ez, sr_n, fc, fc + fd + fr};
+}
+
+struct BatchCounts {
+  int heavy = 0, bad = 0;
+};
+
+// The force law and its fixed-point conversion for pairs [0, m) of the batch: exactly pair_terms() of
+// pair_law.h and the checks of fixed_point.h, lane by lane. A pair out of range is converted as zero (no
+// out-of-range float -> integer conversion) and flagged; the flags are looked at only if there is one.
+template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
+BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m) {
   const fpk::PairCoeff* coeff = a.coeff;
-  const double* __restrict vx = a.vx;
-  const double* __restrict vy = a.vy;
-  const double* __restrict vz = a.vz;
-  const uint32_t* __restrict id = a.id;
+  const double* __restrict ox = a.ox;
+  const double* __restrict oy = a.oy;
+  const double* __restrict oz = a.oz;
   const uint32_t* __restrict BI = b.i;
   const uint32_t* __restrict BJ = b.j;
   const uint32_t* __restrict BC = b.c;
@@ -94,89 +131,89 @@ void batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m) {
   const double* __restrict DY = b.dy;
   const double* __restrict DZ = b.dz;
   const double* __restrict R2 = b.r2;
-  double* __restrict EX = b.ex;
-  double* __restrict EY = b.ey;
-  double* __restrict EZ = b.ez;
-  double* __restrict TOT = b.total;
-  double* __restrict CONS = b.cons;
-  double* __restrict PHI = b.phi;
-  const double kappa = a.kappa, amp = a.random_amplitude;
-  const uint64_t seed = a.seed, step = a.step;
+  int64_t* __restrict QX = b.qx;
+  int64_t* __restrict QY = b.qy;
+  int64_t* __restrict QZ = b.qz;
+  int64_t* __restrict QW = b.qw;
+  int64_t* __restrict QE = b.qe;
+  uint8_t* __restrict BAD = b.bad;
+  const PairReads reads{a.vx, a.vy, a.vz, a.id, a.seed, a.step, a.kappa, a.random_amplitude};
+  const double to_fixed = a.force_to_fixed, e_to_fixed = a.energy_to_fixed;
+  const double max_f = a.max_pair_force, heavy_f = a.heavy_pair_force, max_e = a.max_pair_energy;
+  int heavy = 0, bad = 0;
 #pragma GCC ivdep
   for (size_t q = 0; q < m; ++q) {
     const uint32_t i = BI[q], j = BJ[q];
     const fpk::PairCoeff& c = coeff[kOneType ? 0 : BC[q]];
-    const double r = std::sqrt(R2[q]);
-    const double inv_r = 1.0 / r;
-    const double ex = DX[q] * inv_r, ey = DY[q] * inv_r, ez = DZ[q] * inv_r;
-    const double rv = ex * (vx[i] - vx[j]) + ey * (vy[i] - vy[j]) + ez * (vz[i] - vz[j]);
-    const double theta = kNoise ? noise_of(seed, step, id[i], id[j]) : 0.0;
-    // With N a constant, the selects and unused squarings of pow_runtime fold away.
-    const double sr_n = pow_runtime(c.sigma * inv_r, N > 0 ? N : c.n);
-    const double fc = (N > 0 ? N : c.n) * c.epsilon * sr_n * inv_r;
-    const double w_r = 1.0 - r * c.inv_r_cut;
-    const double fd = -kappa * w_r * w_r * rv;
-    const double fr = amp * w_r * theta;
-    EX[q] = ex;
-    EY[q] = ey;
-    EZ[q] = ez;
-    CONS[q] = fc;
-    TOT[q] = fc + fd + fr;
-    PHI[q] = c.epsilon * sr_n;  // always (one multiply), so the loop has no branch
+    const double dx = DX[q], dy = DY[q], dz = DZ[q];
+    const PairEval e = eval_pair<N, kNoise>(reads, c, i, j, dx, dy, dz, R2[q]);
+    const double ex = e.ex, ey = e.ey, ez = e.ez, fc = e.fc, total = e.total, sr_n = e.sr_n;
+    const double fmag = std::fabs(total);
+    const bool ok_f = fmag < max_f;  // false for NaN
+    heavy += ok_f & (fmag > heavy_f);
+    const double s = ok_f ? total * to_fixed : 0.0;
+    QX[q] = static_cast<int64_t>(s * ex);
+    QY[q] = static_cast<int64_t>(s * ey);
+    QZ[q] = static_cast<int64_t>(s * ez);
+    // Molecular virial: the conservative pair force dotted with the separation of the two body
+    // centres. The DPD forces average to zero virial, but their instantaneous virial is white noise
+    // (variance ~ 1/dt) that would kick the barostat with no matching friction on eta (they act on
+    // peculiar velocities) and heat the system: 64 26-sphere cubes ran 9% hot with it.
+    double cx = dx, cy = dy, cz = dz;
+    if (kOffsets) {
+      cx = cx - ox[i] + ox[j];
+      cy = cy - oy[i] + oy[j];
+      cz = cz - oz[i] + oz[j];
+    }
+    const double w = fc * (cx * ex + cy * ey + cz * ez);
+    const bool ok_w = ok_f & (std::fabs(w) < max_e);
+    QW[q] = static_cast<int64_t>((ok_w ? w : 0.0) * e_to_fixed);
+    bool ok = ok_w;
+    if (kEnergy) {
+      const double phi = c.epsilon * sr_n;
+      ok = ok_w & (phi < max_e);
+      QE[q] = static_cast<int64_t>((ok ? phi : 0.0) * e_to_fixed);
+    }
+    BAD[q] = !ok;
+    bad += !ok;
   }
+  return {heavy, bad};
 }
 
-// Fixed-point conversion, range checks and integer sums of pairs [0, m) of the batch.
-inline void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, bool energy, fpk::PairKernelState& ts) {
+// Integer sums of pairs [0, m) of the batch; the bad pairs are recorded (the caller reports the first).
+template <int N, bool kNoise, bool kOneType, bool kEnergy>
+void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const BatchCounts& counts,
+                fpk::PairKernelState& ts) {
   int64_t* f = ts.f;
-  const bool offsets = a.ox != nullptr;
+  fpk::int128 virial = 0, energy = 0;
   for (size_t q = 0; q < m; ++q) {
     const uint32_t i = b.i[q], j = b.j[q];
-    const double total = b.total[q];
-    const double fmag = std::fabs(total);
-    if (!(fmag < a.max_pair_force)) {  // also catches NaN
-      record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), total);
-      continue;
-    }
-    ts.heavy += fmag > a.heavy_pair_force;
-    const double ex = b.ex[q], ey = b.ey[q], ez = b.ez[q];
-    const double s = total * a.force_to_fixed;
-    const int64_t qx = static_cast<int64_t>(s * ex), qy = static_cast<int64_t>(s * ey),
-                  qz = static_cast<int64_t>(s * ez);
+    const int64_t qx = b.qx[q], qy = b.qy[q], qz = b.qz[q];
     f[3 * i + 0] += qx;
     f[3 * i + 1] += qy;
     f[3 * i + 2] += qz;
     f[3 * j + 0] -= qx;
     f[3 * j + 1] -= qy;
     f[3 * j + 2] -= qz;
-    // Molecular virial: the conservative pair force dotted with the separation of the two body
-    // centres. The DPD forces average to zero virial, but their instantaneous virial is white noise
-    // (variance ~ 1/dt) that would kick the barostat with no matching friction on eta (they act on
-    // peculiar velocities) and heat the system: 64 26-sphere cubes ran 9% hot with it.
-    double cx = b.dx[q], cy = b.dy[q], cz = b.dz[q];
-    if (offsets) {
-      cx = cx - a.ox[i] + a.ox[j];
-      cy = cy - a.oy[i] + a.oy[j];
-      cz = cz - a.oz[i] + a.oz[j];
-    }
-    const double w = b.cons[q] * (cx * ex + cy * ey + cz * ez);
-    if (!(std::fabs(w) < a.max_pair_energy)) {
-      record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), total);
-      continue;
-    }
-    ts.virial += fixed_of(w, a.energy_to_fixed);
-    if (energy) {
-      if (!(b.phi[q] < a.max_pair_energy)) {
-        record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), total);
-        continue;
-      }
-      ts.energy += fixed_of(b.phi[q], a.energy_to_fixed);
-    }
+    virial += b.qw[q];
+    if (kEnergy) energy += b.qe[q];
   }
+  ts.virial += virial;
+  ts.energy += energy;
+  ts.heavy += counts.heavy;
+  if (counts.bad > 0)
+    for (size_t q = 0; q < m; ++q)
+      if (b.bad[q]) {
+        const uint32_t i = b.i[q], j = b.j[q];
+        const fpk::PairCoeff& c = a.coeff[kOneType ? 0 : b.c[q]];
+        const PairReads reads{a.vx, a.vy, a.vz, a.id, a.seed, a.step, a.kappa, a.random_amplitude};
+        const PairEval e = eval_pair<N, kNoise>(reads, c, i, j, b.dx[q], b.dy[q], b.dz[q], b.r2[q]);
+        record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), e.total);
+      }
 }
 
 // N > 0: every pair has exponent N; N = 0: each pair its own. kOneType: a single sphere type, one coefficient.
-template <int N, bool kNoise, bool kOneType>
+template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
 void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::PairKernelState& ts) {
   const double box = a.box, inv_box = a.inv_box;
   const int nt = a.ntypes;
@@ -184,8 +221,7 @@ void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::
   const double* __restrict x = a.x;
   const double* __restrict y = a.y;
   const double* __restrict z = a.z;
-  const Batch b{ts.bi, ts.bj, ts.bc, ts.dx, ts.dy, ts.dz, ts.r2, ts.ex, ts.ey, ts.ez, ts.total, ts.cons, ts.phi};
-  const bool energy = ts.sum_energy;
+  const Batch b{ts.bi, ts.bj, ts.bc, ts.dx, ts.dy, ts.dz, ts.r2, ts.qx, ts.qy, ts.qz, ts.qw, ts.qe, ts.bad};
   const size_t flush_at = ts.batch_capacity - ts.max_count;  // room for one more sphere's list
   const double cut2_one = coeff[0].r_cut2;
   size_t m = 0;
@@ -216,21 +252,29 @@ void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::
       m += r2 < (kOneType ? cut2_one : coeff[c].r_cut2);
     }
     if (m >= flush_at || i + 1 == hi) {
-      batch_forces<N, kNoise, kOneType>(a, b, m);
-      batch_sums(a, b, m, energy, ts);
+      const BatchCounts counts = batch_forces<N, kNoise, kOneType, kOffsets, kEnergy>(a, b, m);
+      batch_sums<N, kNoise, kOneType, kEnergy>(a, b, m, counts, ts);
       m = 0;
     }
   }
 }
 
+template <int N, bool kNoise, bool kOneType>
+fpk::PairRangeKernel pick_kernel(bool offsets, bool energy) {
+  if (offsets)
+    return energy ? pair_kernel_range<N, kNoise, kOneType, true, true> : pair_kernel_range<N, kNoise, kOneType, true, false>;
+  return energy ? pair_kernel_range<N, kNoise, kOneType, false, true> : pair_kernel_range<N, kNoise, kOneType, false, false>;
+}
+
 template <int N>
-fpk::PairRangeKernel pick_kernel(bool noise, bool one_type) {
-  if (noise) return one_type ? pair_kernel_range<N, true, true> : pair_kernel_range<N, true, false>;
-  return one_type ? pair_kernel_range<N, false, true> : pair_kernel_range<N, false, false>;
+fpk::PairRangeKernel pick_kernel(bool noise, bool one_type, bool offsets, bool energy) {
+  if (noise) return one_type ? pick_kernel<N, true, true>(offsets, energy) : pick_kernel<N, true, false>(offsets, energy);
+  return one_type ? pick_kernel<N, false, true>(offsets, energy) : pick_kernel<N, false, false>(offsets, energy);
 }
 
 // The paper's exponent gets its own instance (pow unrolled to four multiplications); any other goes through
-// pow_runtime.
-inline fpk::PairRangeKernel kernel_for(int uniform_n, bool noise, bool one_type) {
-  return uniform_n == 12 ? pick_kernel<12>(noise, one_type) : pick_kernel<0>(noise, one_type);
+// pow_runtime's nine steps.
+inline fpk::PairRangeKernel kernel_for(int uniform_n, bool noise, bool one_type, bool offsets, bool energy) {
+  return uniform_n == 12 ? pick_kernel<12>(noise, one_type, offsets, energy)
+                         : pick_kernel<0>(noise, one_type, offsets, energy);
 }

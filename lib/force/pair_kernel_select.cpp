@@ -2,12 +2,12 @@
 
 namespace fpk {
 
-PairRangeKernel pair_kernel_generic(int uniform_n, bool noise, bool one_type);
+PairRangeKernel pair_kernel_generic(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
 #if defined(FPK_KERNEL_X86_V3)
-PairRangeKernel pair_kernel_x86_v3(int uniform_n, bool noise, bool one_type);
+PairRangeKernel pair_kernel_x86_v3(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
 #endif
 #if defined(FPK_KERNEL_X86_V4)
-PairRangeKernel pair_kernel_x86_v4(int uniform_n, bool noise, bool one_type);
+PairRangeKernel pair_kernel_x86_v4(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
 #endif
 
 namespace {
@@ -26,18 +26,18 @@ Isa best_isa() {
 
 }  // namespace
 
-PairRangeKernel pair_kernel_for(int uniform_n, bool noise, bool one_type) {
+PairRangeKernel pair_kernel_for(int uniform_n, bool noise, bool one_type, bool offsets, bool energy) {
   switch (best_isa()) {
 #if defined(FPK_KERNEL_X86_V4)
     case Isa::X86V4:
-      return pair_kernel_x86_v4(uniform_n, noise, one_type);
+      return pair_kernel_x86_v4(uniform_n, noise, one_type, offsets, energy);
 #endif
 #if defined(FPK_KERNEL_X86_V3)
     case Isa::X86V3:
-      return pair_kernel_x86_v3(uniform_n, noise, one_type);
+      return pair_kernel_x86_v3(uniform_n, noise, one_type, offsets, energy);
 #endif
     default:
-      return pair_kernel_generic(uniform_n, noise, one_type);
+      return pair_kernel_generic(uniform_n, noise, one_type, offsets, energy);
   }
 }
 

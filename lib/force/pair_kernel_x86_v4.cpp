@@ -9,8 +9,8 @@ namespace {
 }  // namespace
 
 namespace fpk {
-PairRangeKernel pair_kernel_x86_v4(int uniform_n, bool noise, bool one_type) {
-  return kernel_for(uniform_n, noise, one_type);
+PairRangeKernel pair_kernel_x86_v4(int uniform_n, bool noise, bool one_type, bool offsets, bool energy) {
+  return kernel_for(uniform_n, noise, one_type, offsets, energy);
 }
 }  // namespace fpk
 #endif

@@ -102,17 +102,30 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   const int cells = grid_.side;
 
   // When the slots are already in cell order (the simulation sorts them just before a build), every slot
-  // of a lower cell is a lower slot: those cells hold no candidate j > i and are skipped, halving the work.
+  // of a lower cell is a lower slot, the cells of a z column are consecutive slots, and a candidate range
+  // is a plain run of slots: the distance loop reads contiguous memory and vectorises.
   bool cell_ordered = cells > 0;
   for (size_t k = 0; k < n && cell_ordered; ++k) cell_ordered = grid_.sorted[k] == k;
+  if (cell_ordered && frac_x_.size() != n) {
+    frac_x_.resize(n);
+    frac_y_.resize(n);
+    frac_z_.resize(n);
+  }
+  if (cell_ordered)
+    for (size_t i = 0; i < n; ++i) {
+      frac_x_[i] = ref_s_[3 * i];
+      frac_y_[i] = ref_s_[3 * i + 1];
+      frac_z_[i] = ref_s_[3 * i + 2];
+    }
 
   // Candidates of slot i: the slots j > i of its 27 cells (or all j > i without a grid). Distances come from
   // the wrapped fractional positions: the list only has to be a superset of the pairs within r_c + skin.
-  // The inner loop writes every candidate and advances the end only for accepted ones (no branch to
-  // mispredict); `out` always has room for the next cell's candidates.
+  // The loops write every candidate and advance the end only for accepted ones (no branch to mispredict);
+  // `out` always has room for the next range's candidates.
   const double* frac = ref_s_.data();
   const double box2 = box * box;
-  auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used) {
+  const bool one_type = ntypes_ == 1;
+  auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used, std::vector<double>& d2) {
     const int32_t bi = s.body[i];
     const double sxi = frac[3 * i], syi = frac[3 * i + 1], szi = frac[3 * i + 2];
     const double* cut2 = &list_cut2_[s.type[i] * ntypes_];
@@ -132,6 +145,41 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       }
       used += m;
     };
+    // Slots [lo, hi), all > i, in cell order.
+    auto scan_run = [&](size_t lo, size_t hi) {
+      if (hi <= lo) return;
+      const size_t count = hi - lo;
+      if (out.size() < used + count) out.resize(2 * (used + count));
+      if (d2.size() < count) d2.resize(2 * count);
+      const double* __restrict fx = frac_x_.data() + lo;
+      const double* __restrict fy = frac_y_.data() + lo;
+      const double* __restrict fz = frac_z_.data() + lo;
+      double* __restrict r2 = d2.data();
+      for (size_t k = 0; k < count; ++k) {
+        double dx = sxi - fx[k], dy = syi - fy[k], dz = szi - fz[k];
+        dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
+        dy -= static_cast<double>((dy > 0.5) - (dy < -0.5));
+        dz -= static_cast<double>((dz > 0.5) - (dz < -0.5));
+        r2[k] = (dx * dx + dy * dy + dz * dz) * box2;
+      }
+      uint32_t* o = out.data() + used;
+      size_t m = 0;
+      const int32_t* body = s.body + lo;
+      if (one_type) {
+        const double c2 = cut2[0];
+        for (size_t k = 0; k < count; ++k) {
+          o[m] = static_cast<uint32_t>(lo + k);
+          m += (body[k] != bi) & (r2[k] < c2);
+        }
+      } else {
+        const int32_t* type = s.type + lo;
+        for (size_t k = 0; k < count; ++k) {
+          o[m] = static_cast<uint32_t>(lo + k);
+          m += (body[k] != bi) & (r2[k] < cut2[type[k]]);
+        }
+      }
+      used += m;
+    };
     if (cells == 0) {
       std::vector<uint32_t> all(n - i - 1);
       for (size_t j = i + 1; j < n; ++j) all[j - i - 1] = static_cast<uint32_t>(j);
@@ -143,27 +191,39 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
     const int cy = static_cast<int>((ci / cells) % cells);
     const int cx = static_cast<int>(ci / (static_cast<size_t>(cells) * cells));
     for (int ox = -1; ox <= 1; ++ox)
-      for (int oy = -1; oy <= 1; ++oy)
-        for (int oz = -1; oz <= 1; ++oz) {
-          const int nx = (cx + ox + cells) % cells, ny = (cy + oy + cells) % cells, nz = (cz + oz + cells) % cells;
-          const size_t c = (static_cast<size_t>(nx) * cells + ny) * cells + nz;
-          if (cell_ordered && c < ci) continue;
-          scan(grid_.sorted.data() + grid_.head[c], grid_.head[c + 1] - grid_.head[c]);
+      for (int oy = -1; oy <= 1; ++oy) {
+        const int nx = (cx + ox + cells) % cells, ny = (cy + oy + cells) % cells;
+        const size_t column = (static_cast<size_t>(nx) * cells + ny) * cells;
+        if (cell_ordered && cz > 0 && cz + 1 < cells) {
+          // the three cells cz-1 .. cz+1 of this column are one run of slots; only j > i count
+          const size_t lo = std::max<size_t>(grid_.head[column + cz - 1], i + 1);
+          scan_run(lo, grid_.head[column + cz + 2]);
+          continue;
         }
+        for (int oz = -1; oz <= 1; ++oz) {
+          const size_t c = column + (cz + oz + cells) % cells;
+          if (cell_ordered)
+            scan_run(std::max<size_t>(grid_.head[c], i + 1), grid_.head[c + 1]);
+          else
+            scan(grid_.sorted.data() + grid_.head[c], grid_.head[c + 1] - grid_.head[c]);
+        }
+      }
   };
 
   // Each thread lists a contiguous range of slots into its own piece; the pieces are joined in order,
   // so the list is the same for any thread count.
   const int parts = pool ? pool->size() : 1;
   part_neighbours_.resize(parts);
+  part_scratch_.resize(parts);
   part_used_.assign(parts, 0);
   offsets_.assign(n + 1, 0);
   auto build_part = [&](int t) {
     std::vector<uint32_t>& piece = part_neighbours_[t];  // keeps its size from the previous build
+    std::vector<double>& d2 = part_scratch_[t];
     size_t used = 0;
     const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
     for (size_t i = lo; i < hi; ++i) {
-      collect(i, piece, used);
+      collect(i, piece, used, d2);
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global below
     }
     part_used_[t] = used;
