@@ -29,7 +29,7 @@ set_tests_properties(cli_check_real_units PROPERTIES PASS_REGULAR_EXPRESSION "va
 
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
-  foreach(t run_outputs resume interrupt)
+  foreach(t run_outputs resume interrupt initial_state)
     add_test(NAME cli_${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/${t}_test.py
              $<TARGET_FILE:fillerpack_cli> ${FPK_CLI_SCENE} ${FPK_CLI_WORK}/${t})
     set_tests_properties(cli_${t} PROPERTIES TIMEOUT 60)

@@ -50,11 +50,18 @@ int cmd_run(const std::vector<std::string>& args) {
                        ", past the run's " + std::to_string(plan.total_steps) + " steps");
   } else {
     if (opt.threads > 0) sc.params.threads = opt.threads;
+    if (!opt.initial_state.empty()) {
+      sc.system = initial_state_for(opt.initial_state, sc, opt.scene);
+      // A state a run has reached has no lattice overlaps to relax, and a relaxation would change it.
+      sc.params.start_relaxation = false;
+    }
     sim = std::make_unique<fpk::Simulation>(sc.system, sc.params);
   }
   const uint64_t start = sim->system().step;
 
   print_run_header(opt.scene, sc, *sim, plan, opt.resume);
+  if (!opt.resume && !opt.initial_state.empty())
+    std::printf("  initial state: bodies, box and eta from %s (step 0 of this run)\n", opt.initial_state.c_str());
   if (!opt.resume && sim->relax_start().ran) std::printf("%s\n", sim->start_relaxation().summary().c_str());
   SummarySamples samples(plan.total_steps, plan.sample_every);
   RunOutputs outputs(plan, *sim, sc.size_volume_mean, sc.units);

@@ -92,6 +92,10 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else if (n == "--no-checkpoint") { a.no_value(); o.no_checkpoint = true; }
     else if (n == "--spheres") { a.no_value(); o.write_spheres = true; }
     else if (n == "-q" || n == "--quiet") { a.no_value(); o.quiet = true; }
+    else if (n == "--initial-state") {
+      o.initial_state = a.value("a checkpoint file");
+      if (o.initial_state.empty()) throw UsageError("option --initial-state needs a checkpoint file, got ''");
+    }
     else if (n == "--resume") { a.no_value(); o.resume = true; repeat = false; }
     else if (n == "--stop-after") {
       o.stop_after = parse_number(n, a.value("a step number"), 1, kMaxSteps, "a step number >= 1");

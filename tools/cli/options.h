@@ -25,6 +25,9 @@ struct RunOptions {
   std::string thermo, trajectory, spheres, checkpoint;  // explicit paths; empty: from the prefix
   bool no_thermo = false, no_trajectory = false, no_checkpoint = false, write_spheres = false;
   uint64_t thermo_every = 0, trajectory_every = 0, checkpoint_every = 0, report_every = 0;  // 0: default
+  // A checkpoint whose bodies, box and eta start the run; everything else (dt, integrator, seed, ...)
+  // comes from the scene. Empty: the scene's own start.
+  std::string initial_state;
   bool resume = false;
   uint64_t stop_after = 0;     // 0: never
   bool quiet = false;

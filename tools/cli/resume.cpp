@@ -47,6 +47,39 @@ std::unique_ptr<fpk::Simulation> load_checkpoint_for(const std::string& checkpoi
   return sim;
 }
 
+fpk::System initial_state_for(const std::string& checkpoint, const fpk::Scene& sc, const std::string& scene_path) {
+  std::unique_ptr<fpk::Simulation> from;
+  try {
+    from = fpk::Simulation::load_checkpoint(checkpoint, 1);
+  } catch (const fpk::Error& e) {
+    throw fpk::Error(std::string("--initial-state: ") + e.what());
+  }
+  const fpk::System& a = from->system();
+  const fpk::System& s = sc.system;
+  auto differs = [&](const std::string& what) {
+    return fpk::Error("--initial-state: checkpoint '" + checkpoint + "' does not hold the bodies of scene '" +
+                      scene_path + "': " + what);
+  };
+  if (a.bodies.size() != s.bodies.size())
+    throw differs(std::to_string(a.bodies.size()) + " bodies, the scene has " + std::to_string(s.bodies.size()));
+  if (a.templates.size() != s.templates.size())
+    throw differs(std::to_string(a.templates.size()) + " body templates, the scene has " +
+                  std::to_string(s.templates.size()));
+  for (size_t t = 0; t < s.templates.size(); ++t)
+    if (a.templates[t].sphere_types != s.templates[t].sphere_types)
+      throw differs("body template " + std::to_string(t) + " ('" + s.templates[t].name + "') has other spheres");
+  for (size_t i = 0; i < s.bodies.size(); ++i)
+    if (a.bodies[i].templ != s.bodies[i].templ)
+      throw differs("body " + std::to_string(i) + " has template " + std::to_string(a.bodies[i].templ) +
+                    ", the scene " + std::to_string(s.bodies[i].templ));
+  fpk::System start = s;
+  start.bodies = a.bodies;
+  start.box = a.box;
+  start.eta = a.eta;
+  start.step = 0;  // a new run: its own step count, noise stream and equilibration
+  return start;
+}
+
 std::string resume_command(const std::vector<std::string>& args) {
   std::string cmd = "fillerpack run";
   for (const std::string& a : args) cmd += " " + shell_quote(a);
