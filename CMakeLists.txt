@@ -56,7 +56,7 @@ if(FPK_KERNEL_ISA STREQUAL "auto" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD
     if(FPK_HAVE_MARCH_X86_64_V${level})
       set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/force/pair_kernel_x86_v${level}.cpp PROPERTIES
         COMPILE_OPTIONS "-march=x86-64-v${level};-mtune=generic" COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
-      set_property(SOURCE ${PROJECT_SOURCE_DIR}/lib/force/pair_kernel_select.cpp APPEND PROPERTY
+      set_property(SOURCE ${PROJECT_SOURCE_DIR}/lib/force/pair_kernel.cpp APPEND PROPERTY
         COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
     endif()
   endforeach()

@@ -1,16 +1,10 @@
 #include "force/pair_forces.h"
 
 #include <cmath>
-#include <cstdint>
 #include <sstream>
-#include <type_traits>
 
 namespace fpk {
 
-namespace {
-// Pairs per batch of the kernel: enough for many full vectors, few enough to stay in L1 (~85 B per pair).
-constexpr size_t kPairBatch = 256;
-}  // namespace
 
 void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kappa, double kT, double dt,
                            const FixedPointScale& scale, bool compute_energy, int threads) {
@@ -60,27 +54,8 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
     size_t longest = 0;
     for (size_t i = bounds[t]; i < bounds[t + 1]; ++i)
       longest = std::max<size_t>(longest, offsets[i + 1] - offsets[i]);
-    const size_t capacity = kPairBatch + longest;
-    // One block, each array 64-byte aligned (a multiple of 8 entries): the force pass uses full vectors.
-    const size_t stride = (capacity + 7) / 8 * 8;
-    if (ts.batch.size() < stride * PairKernelState::kBatchBytesPerPair + 64)
-      ts.batch.assign(stride * PairKernelState::kBatchBytesPerPair + 64, 0);
-    PairKernelState& k = ts.k;
-    k = PairKernelState();
-    k.f = ts.f.data();
-    k.batch_capacity = capacity;
-    k.max_count = longest;
-    unsigned char* p = ts.batch.data();
-    p += (64 - reinterpret_cast<uintptr_t>(p) % 64) % 64;
-    auto take = [&](auto*& ptr, size_t bytes) {
-      ptr = reinterpret_cast<std::remove_reference_t<decltype(ptr)>>(p);
-      p += stride * bytes;
-    };
-    take(k.dx, 8); take(k.dy, 8); take(k.dz, 8); take(k.r2, 8);
-    take(k.qx, 8); take(k.qy, 8); take(k.qz, 8); take(k.qw, 8); take(k.qe, 8);
-    take(k.bi, 4); take(k.bj, 4); take(k.bc, 4);
-    take(k.bad, 1);
-    kernel(args, bounds[t], bounds[t + 1], k);
+    ts.scratch.prepare(ts.k, ts.f.data(), longest);
+    kernel(args, bounds[t], bounds[t + 1], ts.k);
   });
 
   int heavy = 0;

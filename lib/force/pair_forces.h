@@ -49,7 +49,7 @@ class PairForces {
  private:
   struct ThreadState {
     std::vector<int64_t> f;  // 3 n, interleaved
-    std::vector<unsigned char> batch;  // the kernel's batch arrays, one block
+    PairKernelScratch scratch;
     PairKernelState k;
   };
 

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "force/pair_law.h"
 
@@ -50,6 +51,16 @@ struct PairKernelState {
   static constexpr size_t kBatchBytesPerPair = 3 * 4 + 4 * 8 + 5 * 8 + 1;
 };
 
+// Owns the batch arrays of one thread's kernel state.
+class PairKernelScratch {
+ public:
+  // Resets k (sums, flags) and points it at batch arrays large enough for lists of up to longest_list.
+  void prepare(PairKernelState& k, int64_t* forces, size_t longest_list);
+
+ private:
+  std::vector<unsigned char> bytes_;
+};
+
 using PairRangeKernel = void (*)(const PairKernelArgs&, size_t lo, size_t hi, PairKernelState&);
 
 // uniform_n: the exponent of every pair, or 0 when they differ; one_type: the scene has one sphere type;
@@ -57,5 +68,9 @@ using PairRangeKernel = void (*)(const PairKernelArgs&, size_t lo, size_t hi, Pa
 PairRangeKernel pair_kernel_for(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
 // The instruction set of the kernel pair_kernel_for() picks on this CPU ("x86-64-v4", ...).
 const char* pair_kernel_isa();
+// The kernel for one instruction set ("baseline", "x86-64-v3", "x86-64-v4"), or nullptr if it is not built in
+// or this CPU cannot run it (the tests compare them all).
+PairRangeKernel pair_kernel_for_isa(const char* isa, int uniform_n, bool noise, bool one_type, bool offsets,
+                                    bool energy);
 
 }  // namespace fpk

@@ -1,0 +1,107 @@
+#include "force/pair_kernel.h"
+
+#include <cstring>
+#include <type_traits>
+
+namespace fpk {
+
+PairRangeKernel pair_kernel_generic(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
+#if defined(FPK_KERNEL_X86_V3)
+PairRangeKernel pair_kernel_x86_v3(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
+#endif
+#if defined(FPK_KERNEL_X86_V4)
+PairRangeKernel pair_kernel_x86_v4(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
+#endif
+
+namespace {
+
+// Pairs per batch of the kernel: enough for many full vectors, few enough to stay in L1 (~85 B per pair).
+constexpr size_t kPairBatch = 256;
+
+enum class Isa { Generic, X86V3, X86V4 };
+
+Isa best_isa() {
+#if defined(FPK_KERNEL_X86_V4)
+  if (__builtin_cpu_supports("x86-64-v4")) return Isa::X86V4;
+#endif
+#if defined(FPK_KERNEL_X86_V3)
+  if (__builtin_cpu_supports("x86-64-v3")) return Isa::X86V3;
+#endif
+  return Isa::Generic;
+}
+
+}  // namespace
+
+void PairKernelScratch::prepare(PairKernelState& k, int64_t* forces, size_t longest_list) {
+  const size_t capacity = kPairBatch + longest_list;
+  // One block, each array 64-byte aligned (a multiple of 8 entries): the force pass uses full vectors.
+  const size_t stride = (capacity + 7) / 8 * 8;
+  const size_t bytes = stride * PairKernelState::kBatchBytesPerPair + 64;
+  if (bytes_.size() < bytes) bytes_.assign(bytes, 0);
+  k = PairKernelState();
+  k.f = forces;
+  k.batch_capacity = capacity;
+  k.max_count = longest_list;
+  unsigned char* p = bytes_.data();
+  p += (64 - reinterpret_cast<uintptr_t>(p) % 64) % 64;
+  auto take = [&](auto*& ptr, size_t size) {
+    ptr = reinterpret_cast<std::remove_reference_t<decltype(ptr)>>(p);
+    p += stride * size;
+  };
+  take(k.dx, 8);
+  take(k.dy, 8);
+  take(k.dz, 8);
+  take(k.r2, 8);
+  take(k.qx, 8);
+  take(k.qy, 8);
+  take(k.qz, 8);
+  take(k.qw, 8);
+  take(k.qe, 8);
+  take(k.bi, 4);
+  take(k.bj, 4);
+  take(k.bc, 4);
+  take(k.bad, 1);
+}
+
+PairRangeKernel pair_kernel_for(int uniform_n, bool noise, bool one_type, bool offsets, bool energy) {
+  switch (best_isa()) {
+#if defined(FPK_KERNEL_X86_V4)
+    case Isa::X86V4:
+      return pair_kernel_x86_v4(uniform_n, noise, one_type, offsets, energy);
+#endif
+#if defined(FPK_KERNEL_X86_V3)
+    case Isa::X86V3:
+      return pair_kernel_x86_v3(uniform_n, noise, one_type, offsets, energy);
+#endif
+    default:
+      return pair_kernel_generic(uniform_n, noise, one_type, offsets, energy);
+  }
+}
+
+const char* pair_kernel_isa() {
+  switch (best_isa()) {
+    case Isa::X86V4:
+      return "x86-64-v4 (AVX-512)";
+    case Isa::X86V3:
+      return "x86-64-v3 (AVX2)";
+    default:
+      return "baseline";
+  }
+}
+
+PairRangeKernel pair_kernel_for_isa(const char* isa, int uniform_n, bool noise, bool one_type, bool offsets,
+                                    bool energy) {
+  if (!isa) return nullptr;
+  if (std::strcmp(isa, "baseline") == 0) return pair_kernel_generic(uniform_n, noise, one_type, offsets, energy);
+#if defined(FPK_KERNEL_X86_V3)
+  if (std::strcmp(isa, "x86-64-v3") == 0 && __builtin_cpu_supports("x86-64-v3"))
+    return pair_kernel_x86_v3(uniform_n, noise, one_type, offsets, energy);
+#endif
+#if defined(FPK_KERNEL_X86_V4)
+  if (std::strcmp(isa, "x86-64-v4") == 0 && __builtin_cpu_supports("x86-64-v4"))
+    return pair_kernel_x86_v4(uniform_n, noise, one_type, offsets, energy);
+#endif
+  return nullptr;
+}
+
+}  // namespace fpk
