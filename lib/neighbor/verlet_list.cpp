@@ -6,13 +6,11 @@
 
 #include "force/fixed_point.h"
 #include "io/error.h"
+#include "neighbor/distance_kernels.h"
 #include "parallel/thread_pool.h"
 
 namespace fpk {
 
-namespace {
-inline double wrap_fraction(double s) { return s - std::floor(s); }
-}  // namespace
 
 void VerletList::configure(std::vector<double> cut, int ntypes, double skin) {
   ntypes_ = ntypes;
@@ -37,18 +35,16 @@ int VerletList::cells_per_side(double box, size_t n) const {
   return cells < 3 ? 0 : cells;  // fewer than 3: a 27-cell stencil would count pairs twice
 }
 
-void VerletList::fill_grid(const std::vector<double>& frac, size_t n, CellGrid& g) const {
+void VerletList::fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const {
   const int cells = g.side;
   const size_t ncell = static_cast<size_t>(cells) * cells * cells;
   g.head.assign(ncell + 1, 0);
   g.cell_of.resize(n);
   g.sorted.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    int c[3];
-    for (int k = 0; k < 3; ++k) {
-      c[k] = static_cast<int>(frac[3 * i + k] * cells);
-      if (c[k] >= cells) c[k] = cells - 1;
-    }
+    int c[3] = {static_cast<int>(fx[i] * cells), static_cast<int>(fy[i] * cells), static_cast<int>(fz[i] * cells)};
+    for (int& ck : c)
+      if (ck >= cells) ck = cells - 1;
     g.cell_of[i] = static_cast<uint32_t>((c[0] * cells + c[1]) * cells + c[2]);
     ++g.head[g.cell_of[i] + 1];
   }
@@ -62,43 +58,38 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
   const double inv_box = 1.0 / box;
   CellGrid g;
   g.side = std::max(1, cells_per_side(box, n));
-  std::vector<double> frac(3 * n);
-  for (size_t i = 0; i < n; ++i) {
-    frac[3 * i + 0] = wrap_fraction(s.x[i] * inv_box);
-    frac[3 * i + 1] = wrap_fraction(s.y[i] * inv_box);
-    frac[3 * i + 2] = wrap_fraction(s.z[i] * inv_box);
-  }
-  for (double f : frac)
-    if (!std::isfinite(f)) {
+  std::vector<double> fx(n), fy(n), fz(n);
+  wrap_fractions(s.x, n, inv_box, fx.data());
+  wrap_fractions(s.y, n, inv_box, fy.data());
+  wrap_fractions(s.z, n, inv_box, fz.data());
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(fx[i] + fy[i] + fz[i])) {
       order.resize(n);
-      for (size_t i = 0; i < n; ++i) order[i] = static_cast<uint32_t>(i);  // build() reports the sphere
+      for (size_t k = 0; k < n; ++k) order[k] = static_cast<uint32_t>(k);  // build() reports the sphere
       return;
     }
-  fill_grid(frac, n, g);
+  fill_grid(fx.data(), fy.data(), fz.data(), n, g);
   order = g.sorted;
 }
 
 void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   const size_t n = s.count;
   const double inv_box = 1.0 / box;
-  ref_s_.resize(3 * n);
-  // (the list is built from these fractional positions)
-  for (size_t i = 0; i < n; ++i) {
-    ref_s_[3 * i + 0] = wrap_fraction(s.x[i] * inv_box);
-    ref_s_[3 * i + 1] = wrap_fraction(s.y[i] * inv_box);
-    ref_s_[3 * i + 2] = wrap_fraction(s.z[i] * inv_box);
-  }
-  for (size_t k = 0; k < 3 * n; ++k)
-    if (!std::isfinite(ref_s_[k])) {
-      const size_t slot = k / 3;
-      throw Error("neighbour list: sphere " + std::to_string(s.id ? s.id[slot] : slot) +
+  frac_x_.resize(n);
+  frac_y_.resize(n);
+  frac_z_.resize(n);
+  wrap_fractions(s.x, n, inv_box, frac_x_.data());
+  wrap_fractions(s.y, n, inv_box, frac_y_.data());
+  wrap_fractions(s.z, n, inv_box, frac_z_.data());
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(frac_x_[i] + frac_y_[i] + frac_z_[i]))
+      throw Error("neighbour list: sphere " + std::to_string(s.id ? s.id[i] : i) +
                   " has a non-finite position (box " + std::to_string(box) + ")");
-    }
   ref_box_ = box;
   ++builds_;
 
   grid_.side = cells_per_side(box, n);
-  if (grid_.side > 0) fill_grid(ref_s_, n, grid_);
+  if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_);
   const int cells = grid_.side;
 
   // When the slots are already in cell order (the simulation sorts them just before a build), every slot
@@ -106,28 +97,19 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   // is a plain run of slots: the distance loop reads contiguous memory and vectorises.
   bool cell_ordered = cells > 0;
   for (size_t k = 0; k < n && cell_ordered; ++k) cell_ordered = grid_.sorted[k] == k;
-  if (cell_ordered && frac_x_.size() != n) {
-    frac_x_.resize(n);
-    frac_y_.resize(n);
-    frac_z_.resize(n);
-  }
-  if (cell_ordered)
-    for (size_t i = 0; i < n; ++i) {
-      frac_x_[i] = ref_s_[3 * i];
-      frac_y_[i] = ref_s_[3 * i + 1];
-      frac_z_[i] = ref_s_[3 * i + 2];
-    }
 
   // Candidates of slot i: the slots j > i of its 27 cells (or all j > i without a grid). Distances come from
   // the wrapped fractional positions: the list only has to be a superset of the pairs within r_c + skin.
   // The loops write every candidate and advance the end only for accepted ones (no branch to mispredict);
   // `out` always has room for the next range's candidates.
-  const double* frac = ref_s_.data();
+  const double* fx = frac_x_.data();
+  const double* fy = frac_y_.data();
+  const double* fz = frac_z_.data();
   const double box2 = box * box;
   const bool one_type = ntypes_ == 1;
   auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used, std::vector<double>& d2) {
     const int32_t bi = s.body[i];
-    const double sxi = frac[3 * i], syi = frac[3 * i + 1], szi = frac[3 * i + 2];
+    const double sxi = fx[i], syi = fy[i], szi = fz[i];
     const double* cut2 = &list_cut2_[s.type[i] * ntypes_];
     auto scan = [&](const uint32_t* js, size_t count) {
       if (out.size() < used + count) out.resize(2 * (used + count));
@@ -135,7 +117,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       size_t m = 0;
       for (size_t k = 0; k < count; ++k) {
         const uint32_t j = js[k];
-        double dx = sxi - frac[3 * j], dy = syi - frac[3 * j + 1], dz = szi - frac[3 * j + 2];
+        double dx = sxi - fx[j], dy = syi - fy[j], dz = szi - fz[j];
         dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
         dy -= static_cast<double>((dy > 0.5) - (dy < -0.5));
         dz -= static_cast<double>((dz > 0.5) - (dz < -0.5));
@@ -151,17 +133,8 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       const size_t count = hi - lo;
       if (out.size() < used + count) out.resize(2 * (used + count));
       if (d2.size() < count) d2.resize(2 * count);
-      const double* __restrict fx = frac_x_.data() + lo;
-      const double* __restrict fy = frac_y_.data() + lo;
-      const double* __restrict fz = frac_z_.data() + lo;
-      double* __restrict r2 = d2.data();
-      for (size_t k = 0; k < count; ++k) {
-        double dx = sxi - fx[k], dy = syi - fy[k], dz = szi - fz[k];
-        dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
-        dy -= static_cast<double>((dy > 0.5) - (dy < -0.5));
-        dz -= static_cast<double>((dz > 0.5) - (dz < -0.5));
-        r2[k] = (dx * dx + dy * dy + dz * dz) * box2;
-      }
+      double* r2 = d2.data();
+      run_distances(fx + lo, fy + lo, fz + lo, count, sxi, syi, szi, box2, r2);
       uint32_t* o = out.data() + used;
       size_t m = 0;
       const int32_t* body = s.body + lo;
@@ -257,19 +230,9 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
 }
 
 bool VerletList::needs_rebuild(const SphereCoords& s, double box) const {
-  if (ref_box_ == 0.0 || ref_s_.size() != 3 * s.count) return true;
-  const double inv_box = 1.0 / box;
-  double max_ds2 = 0.0;
-  for (size_t i = 0; i < s.count; ++i) {
-    double d2 = 0.0;
-    const double* p[3] = {s.x, s.y, s.z};
-    for (int k = 0; k < 3; ++k) {
-      double ds = wrap_fraction(p[k][i] * inv_box) - ref_s_[3 * i + k];
-      ds -= std::floor(ds + 0.5);
-      d2 += ds * ds;
-    }
-    max_ds2 = d2 > max_ds2 ? d2 : max_ds2;
-  }
+  if (ref_box_ == 0.0 || frac_x_.size() != s.count) return true;
+  const double max_ds2 = max_fraction_displacement2(s.x, s.y, s.z, frac_x_.data(), frac_y_.data(), frac_z_.data(),
+                                                    s.count, 1.0 / box);
   const double delta = ref_box_ * std::sqrt(max_ds2);
   const double shrink = ref_box_ / box - 1.0;
   return 2.0 * delta >= skin_ - max_cut_ * (shrink > 0.0 ? shrink : 0.0);

@@ -65,15 +65,14 @@ class VerletList {
     std::vector<uint32_t> cell_of;
   };
   int cells_per_side(double box, size_t n) const;
-  void fill_grid(const std::vector<double>& frac, size_t n, CellGrid& g) const;
+  void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const;
 
   std::vector<uint32_t> offsets_, neighbours_;
   std::vector<std::vector<uint32_t>> part_neighbours_;  // per-thread pieces of a parallel build
   std::vector<size_t> part_used_;
   std::vector<std::vector<double>> part_scratch_;
-  std::vector<double> frac_x_, frac_y_, frac_z_;  // ref_s_ by coordinate, for the cell-ordered build
   CellGrid grid_;
-  std::vector<double> ref_s_;  // fractional positions at the last build
+  std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;
   uint64_t builds_ = 0;
 };

@@ -1,0 +1,56 @@
+#include "neighbor/distance_kernels.h"
+
+#include <cmath>
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define FPK_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define FPK_CLONES
+#endif
+
+namespace fpk {
+
+namespace {
+// d - round(d) for |d| < 1.5 by selects: vectorises without a rounding instruction.
+inline double nearest_image(double d) {
+  d = d > 0.5 ? d - 1.0 : d;
+  return d < -0.5 ? d + 1.0 : d;
+}
+}  // namespace
+
+FPK_CLONES
+void wrap_fractions(const double* __restrict x, size_t n, double inv_box, double* __restrict out) {
+  for (size_t k = 0; k < n; ++k) {
+    const double s = x[k] * inv_box;
+    out[k] = s - std::floor(s);
+  }
+}
+
+FPK_CLONES
+void run_distances(const double* __restrict fx, const double* __restrict fy, const double* __restrict fz,
+                   size_t count, double sxi, double syi, double szi, double box2, double* __restrict r2) {
+  for (size_t k = 0; k < count; ++k) {
+    const double dx = nearest_image(sxi - fx[k]), dy = nearest_image(syi - fy[k]), dz = nearest_image(szi - fz[k]);
+    r2[k] = (dx * dx + dy * dy + dz * dz) * box2;
+  }
+}
+
+FPK_CLONES
+double max_fraction_displacement2(const double* __restrict x, const double* __restrict y,
+                                  const double* __restrict z, const double* __restrict ref_x,
+                                  const double* __restrict ref_y, const double* __restrict ref_z, size_t n,
+                                  double inv_box) {
+  double max_d2 = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    // Any number of box lengths apart (a body's spheres can sit outside [0, L)): floor, not a select.
+    double dx = x[k] * inv_box - ref_x[k], dy = y[k] * inv_box - ref_y[k], dz = z[k] * inv_box - ref_z[k];
+    dx -= std::floor(dx + 0.5);
+    dy -= std::floor(dy + 0.5);
+    dz -= std::floor(dz + 0.5);
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    max_d2 = d2 > max_d2 ? d2 : max_d2;
+  }
+  return max_d2;
+}
+
+}  // namespace fpk

@@ -1,0 +1,23 @@
+// The neighbour search's inner loops over contiguous arrays. On x86-64 each is
+// compiled for x86-64-v4, x86-64-v3 and the baseline, and the loader picks the
+// widest the CPU runs (GCC target_clones). They only decide which pairs enter
+// the list and when it is rebuilt, never a force, so they cannot change a result.
+#pragma once
+
+#include <cstddef>
+
+namespace fpk {
+
+// out[k] = s[k] - floor(s[k]) for s[k] = x[k] * inv_box: fractional positions in [0, 1).
+void wrap_fractions(const double* x, size_t n, double inv_box, double* out);
+
+// r2[k] = box^2 |minimum image of (s_i - s_k)|^2 over fractional positions fx, fy, fz in [0, 1), k < count.
+void run_distances(const double* fx, const double* fy, const double* fz, size_t count, double sxi, double syi,
+                   double szi, double box2, double* r2);
+
+// max over k < n of |minimum image of (x[k] * inv_box - ref[k])|^2 summed over the three coordinates, with
+// ref the wrapped fractional positions at the last build.
+double max_fraction_displacement2(const double* x, const double* y, const double* z, const double* ref_x,
+                                  const double* ref_y, const double* ref_z, size_t n, double inv_box);
+
+}  // namespace fpk
