@@ -4,12 +4,13 @@
 
 #include "integrate/rigid_rotation.h"
 #include "math/det_math.h"
+#include "parallel/thread_pool.h"
 
 namespace fpk {
 
 namespace {
 
-void barostat_kick(System& s, const Params& p, double pressure, double h) {
+void barostat_kick(System& s, const Params& p, double pressure, double h) {  // one number: serial
   if (!p.constant_pressure) return;
   const double n = static_cast<double>(s.bodies.size());
   s.eta += h * s.volume() * (pressure - p.pressure) / (p.tau_p * p.tau_p * n * p.kT);
@@ -19,60 +20,96 @@ double wrap(double x, double box) { return x - box * std::floor(x / box); }
 
 // The barostat flow over h with eta fixed, solved exactly: dR/dt = P/M + eta R, dP/dt = -eta P gives
 // R <- e^(x) R + h sinh(x)/x P/M and P <- e^(-x) P with x = eta h; the box side grows by e^(x).
-void drift(System& s, double h) {
-  const double x = s.eta * h;
-  const double grow = det_exp(x);
-  const double shrink = det_exp(-x);
-  const double flow = h * shrink * det_expm1_over_x(2.0 * x);  // h sinh(x) / x
-  for (Body& b : s.bodies) {
-    const double inv_m = 1.0 / s.templates[b.templ].mass;
-    b.R = grow * b.R + (flow * inv_m) * b.P;
-    b.P = shrink * b.P;
+// The barostat flow over h with eta fixed, solved exactly: dR/dt = P/M + eta R, dP/dt = -eta P gives
+// R <- e^(x) R + h sinh(x)/x P/M and P <- e^(-x) P with x = eta h; the box side grows by e^(x).
+struct Drift {
+  double grow, shrink, flow, box;
+  Drift(const System& s, double h) {
+    const double x = s.eta * h;
+    grow = det_exp(x);
+    shrink = det_exp(-x);
+    flow = h * shrink * det_expm1_over_x(2.0 * x);  // h sinh(x) / x
+    box = s.box * grow;
   }
-  s.box *= grow;
-  for (Body& b : s.bodies) b.R = Vec3(wrap(b.R.x, s.box), wrap(b.R.y, s.box), wrap(b.R.z, s.box));
-}
-
-void kick_linear(System& s, const BodyLoads& loads, double h) {
-  for (size_t i = 0; i < s.bodies.size(); ++i) s.bodies[i].P += h * loads.force[i];
-}
+  void apply(Body& b, double inv_m) const {
+    const Vec3 r = grow * b.R + (flow * inv_m) * b.P;
+    b.P = shrink * b.P;
+    b.R = Vec3(wrap(r.x, box), wrap(r.y, box), wrap(r.z, box));
+  }
+};
 
 // pi += 2 h S(q) (0, tau_body): a kick of the body angular momentum by h tau.
-void kick_angular_no_squish(System& s, const BodyLoads& loads, double h) {
-  for (size_t i = 0; i < s.bodies.size(); ++i) {
-    Body& b = s.bodies[i];
-    if (!s.templates[b.templ].rotates()) continue;
-    const Vec3 tau_body = rotation(b.q).transposed() * loads.torque[i];
-    b.pi = b.pi + (2.0 * h) * quat_times_vec(b.q, tau_body);
-  }
+void kick_angular_no_squish(Body& b, const Vec3& torque, double h) {
+  const Vec3 tau_body = rotation(b.q).transposed() * torque;
+  b.pi = b.pi + (2.0 * h) * quat_times_vec(b.q, tau_body);
 }
 
-double verlet_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads) {
+// The bodies are independent within each of these passes, so a pass does all of one body's updates
+// (in the scheme's order) before the next body: the same numbers as one loop per update, one sweep of memory.
+void kick_rotate_drift(System& s, const BodyLoads& loads, double half, double h, ThreadPool* pool) {
+  const Drift d(s, h);
+  parallel_ranges(pool, s.bodies.size(), [&](size_t lo, size_t hi) {
+    for (size_t i = lo; i < hi; ++i) {
+      Body& b = s.bodies[i];
+      const BodyTemplate& t = s.templates[b.templ];
+      b.P += half * loads.force[i];
+      if (t.rotates()) {
+        kick_angular_no_squish(b, loads.torque[i], half);
+        no_squish_free_rotor(b.q, b.pi, t.inertia, h);
+      }
+      d.apply(b, 1.0 / t.mass);
+    }
+  });
+  s.box = d.box;
+}
+
+// The closing half kicks; returns sum P^2 / M of the kicked momenta (summed in body order).
+double kick_and_sum_kinetic(System& s, const BodyLoads& loads, double half, ThreadPool* pool) {
+  const size_t nb = s.bodies.size();
+  thread_local std::vector<double> scratch;
+  std::vector<double>& terms = scratch;  // the caller's: a worker naming `scratch` would get its own
+  terms.resize(nb);
+  parallel_ranges(pool, nb, [&](size_t lo, size_t hi) {
+    for (size_t i = lo; i < hi; ++i) {
+      Body& b = s.bodies[i];
+      const BodyTemplate& t = s.templates[b.templ];
+      b.P += half * loads.force[i];
+      if (t.rotates()) kick_angular_no_squish(b, loads.torque[i], half);
+      terms[i] = norm2(b.P) / t.mass;
+    }
+  });
+  double k = 0.0;
+  for (double v : terms) k += v;
+  return k;
+}
+
+void kick_linear(System& s, const BodyLoads& loads, double h, ThreadPool* pool) {
+  parallel_ranges(pool, s.bodies.size(), [&](size_t lo, size_t hi) {
+    for (size_t i = lo; i < hi; ++i) s.bodies[i].P += h * loads.force[i];
+  });
+}
+
+double verlet_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
+                   ThreadPool* pool) {
   const double h = p.dt, half = 0.5 * p.dt;
-  barostat_kick(s, p, instantaneous_pressure(s, loads.virial), half);
-  kick_linear(s, loads, half);
-  kick_angular_no_squish(s, loads, half);
-  for (Body& b : s.bodies) {
-    const BodyTemplate& t = s.templates[b.templ];
-    if (t.rotates()) no_squish_free_rotor(b.q, b.pi, t.inertia, h);
-  }
-  drift(s, h);
+  barostat_kick(s, p, instantaneous_pressure(s, loads.virial, pool), half);
+  kick_rotate_drift(s, loads, half, h, pool);
   ++s.step;
   compute_loads(s, loads);
-  kick_linear(s, loads, half);
-  kick_angular_no_squish(s, loads, half);
-  const double pressure = instantaneous_pressure(s, loads.virial);
+  const double kinetic_x2 = kick_and_sum_kinetic(s, loads, half, pool);
+  const double pressure = (kinetic_x2 + loads.virial) / (3.0 * s.volume());
   barostat_kick(s, p, pressure, half);
   return pressure;
 }
 
-double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads) {
+double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
+                     ThreadPool* pool) {
   const double h = p.dt;
   compute_loads(s, loads);
   // Kinetic part of p(t) from the mean of the momenta on either side of t.
-  const double k_before = translational_kinetic_x2(s);
-  kick_linear(s, loads, h);
-  const double k_after = translational_kinetic_x2(s);
+  const double k_before = translational_kinetic_x2(s, pool);
+  kick_linear(s, loads, h, pool);
+  const double k_after = translational_kinetic_x2(s, pool);
   const double pressure = (0.5 * (k_before + k_after) + loads.virial) / (3.0 * s.volume());
   barostat_kick(s, p, pressure, h);
   for (size_t i = 0; i < s.bodies.size(); ++i) {
@@ -86,26 +123,42 @@ double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFu
     b.q = fincham_quaternion_step(b.q, j_now, j_half, t.inertia, h);
     b.pi = conjugate_momentum(b.q, rotation(b.q).transposed() * j_half);
   }
-  drift(s, h);
+  const Drift d(s, h);
+  parallel_ranges(pool, s.bodies.size(), [&](size_t lo, size_t hi) {
+    for (size_t i = lo; i < hi; ++i) d.apply(s.bodies[i], 1.0 / s.templates[s.bodies[i].templ].mass);
+  });
+  s.box = d.box;
   ++s.step;
   return pressure;
 }
 
 }  // namespace
 
-double translational_kinetic_x2(const System& s) {
+double translational_kinetic_x2(const System& s, ThreadPool* pool) {
+  const size_t nb = s.bodies.size();
+  if (!pool || pool->size() == 1) {
+    double k = 0.0;
+    for (const Body& b : s.bodies) k += norm2(b.P) / s.templates[b.templ].mass;
+    return k;
+  }
+  thread_local std::vector<double> scratch;
+  std::vector<double>& terms = scratch;  // the caller's: a worker naming `scratch` would get its own
+  terms.resize(nb);
+  parallel_ranges(pool, nb, [&](size_t lo, size_t hi) {
+    for (size_t i = lo; i < hi; ++i) terms[i] = norm2(s.bodies[i].P) / s.templates[s.bodies[i].templ].mass;
+  });
   double k = 0.0;
-  for (const Body& b : s.bodies) k += norm2(b.P) / s.templates[b.templ].mass;
+  for (double t : terms) k += t;  // body order, as without the pool
   return k;
 }
 
-double instantaneous_pressure(const System& s, double virial) {
-  return (translational_kinetic_x2(s) + virial) / (3.0 * s.volume());
+double instantaneous_pressure(const System& s, double virial, ThreadPool* pool) {
+  return (translational_kinetic_x2(s, pool) + virial) / (3.0 * s.volume());
 }
 
-double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads) {
-  return p.integrator == Integrator::FinchamLeapfrog ? leapfrog_step(s, p, loads, compute_loads)
-                                                     : verlet_step(s, p, loads, compute_loads);
+double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads, ThreadPool* pool) {
+  return p.integrator == Integrator::FinchamLeapfrog ? leapfrog_step(s, p, loads, compute_loads, pool)
+                                                     : verlet_step(s, p, loads, compute_loads, pool);
 }
 
 }  // namespace fpk

@@ -26,6 +26,8 @@
 
 namespace fpk {
 
+class ThreadPool;
+
 // What the force field returns for the current state: per-body force and space-frame
 // torque, the molecular virial W and (optionally) the potential energy U.
 struct BodyLoads {
@@ -37,12 +39,16 @@ struct BodyLoads {
 
 using LoadsFunction = std::function<void(const System&, BodyLoads&)>;
 
-double translational_kinetic_x2(const System& s);  // sum P^2 / M
-double instantaneous_pressure(const System& s, double virial);
+// sum P^2 / M, summed in body order (the terms may be computed by the pool's threads)
+double translational_kinetic_x2(const System& s, ThreadPool* pool = nullptr);
+double instantaneous_pressure(const System& s, double virial, ThreadPool* pool = nullptr);
 
 // One step of either scheme. For NoSquishVerlet, loads must hold the forces of the
 // current state on entry and hold those of the new state on return. For FinchamLeapfrog
 // they are recomputed at the start. Returns the pressure p(t) the barostat used last.
-double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads);
+// The per-body updates run on the pool's threads (over fixed body ranges); sums keep body order, so the
+// result does not depend on the thread count.
+double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
+               ThreadPool* pool = nullptr);
 
 }  // namespace fpk

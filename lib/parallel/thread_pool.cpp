@@ -16,8 +16,8 @@ inline void cpu_relax() {
 #endif
 }
 
-// About 100 us of spinning before a worker sleeps: longer than the gap between the run() calls of one
-// step, short enough that an idle pool does not burn a core.
+// About 100 us of spinning (then as long again yielding) before a worker sleeps: longer than the gap
+// between the run() calls of one step, short enough that an idle pool does not burn a core.
 constexpr int kSpinRounds = 20000;
 
 }  // namespace
@@ -51,17 +51,21 @@ void ThreadPool::run(const std::function<void(int)>& task) {
   }
   if (sleepers_.load(std::memory_order_acquire) > 0) start_cv_.notify_all();
   task(0);
-  while (pending_.load(std::memory_order_acquire) != 0) cpu_relax();
+  // Spin, then yield: on a machine with more runnable threads than cores a descheduled worker must get
+  // the core back instead of watching this thread spin.
+  for (int spins = 0; pending_.load(std::memory_order_acquire) != 0; ++spins) {
+    if (spins < kSpinRounds) cpu_relax();
+    else std::this_thread::yield();
+  }
   task_ = nullptr;
 }
 
 void ThreadPool::worker_loop(int index) {
   unsigned long seen = 0;
   for (;;) {
-    int spins = 0;
-    while (generation_.load(std::memory_order_acquire) == seen && spins < kSpinRounds) {
-      cpu_relax();
-      ++spins;
+    for (int spins = 0; generation_.load(std::memory_order_acquire) == seen && spins < 2 * kSpinRounds; ++spins) {
+      if (spins < kSpinRounds) cpu_relax();
+      else std::this_thread::yield();
     }
     if (generation_.load(std::memory_order_acquire) == seen) {
       std::unique_lock<std::mutex> lock(mutex_);

@@ -43,4 +43,19 @@ class ThreadPool {
   std::atomic<bool> stop_{false};
 };
 
+// fn(lo, hi) on n * t / T .. n * (t + 1) / T for each of the T threads (all of [0, n) without a pool). The same
+// ranges every call, so a thread keeps touching the same data from phase to phase.
+template <class F>
+void parallel_ranges(ThreadPool* pool, size_t n, const F& fn) {
+  if (!pool || pool->size() == 1) {
+    fn(size_t{0}, n);
+    return;
+  }
+  const size_t parts = static_cast<size_t>(pool->size());
+  pool->run([&](int t) {
+    const size_t k = static_cast<size_t>(t);
+    fn(n * k / parts, n * (k + 1) / parts);
+  });
+}
+
 }  // namespace fpk

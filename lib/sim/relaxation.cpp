@@ -81,7 +81,7 @@ const RelaxationReport& Simulation::relax_start() {
   for (uint64_t k = 1; k <= kRelaxSteps; ++k) {
     set_scale(k == kRelaxSteps ? 1.0 : det_pow(s0, 1.0 - static_cast<double>(k) / m));
     try {
-      advance(sys_, rp, rl, loads_fn);
+      advance(sys_, rp, rl, loads_fn, pool_.get());
     } catch (const Error& e) {  // the step numbers inside are the relaxation's own
       throw GuardError("start-up relaxation (before step 1), ramp step " + std::to_string(k) + " of " +
                        std::to_string(kRelaxSteps) + ": " + e.what() +

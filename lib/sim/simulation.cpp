@@ -285,7 +285,7 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
 void Simulation::step() {
   if (sys_.step == 0 && (!relax_.examined || relax_pending_)) relax_start();
   const auto t0 = std::chrono::steady_clock::now();
-  last_pressure_ = advance(sys_, par_, loads_, [this](const System& s, BodyLoads& l) { compute_loads(s, l); });
+  last_pressure_ = advance(sys_, par_, loads_, [this](const System& s, BodyLoads& l) { compute_loads(s, l); }, pool_.get());
   if (par_.guards && sys_.step % kGuardEvery == 0 && sys_.step > kGuardSettleSteps) {
     const auto tg = std::chrono::steady_clock::now();
     check_guards();
