@@ -1,5 +1,6 @@
 #include "sim/guards.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -7,6 +8,7 @@
 
 #include "math/det_math.h"
 #include "model/sizes.h"
+#include "parallel/thread_pool.h"
 
 namespace fpk {
 
@@ -155,13 +157,20 @@ double recommended_dt(const System& s, const Params& p) {
   return dt;
 }
 
-void guard_state(const System& s, const Params& p, double max_cut) {
-  // One sum decides; only a failure walks the bodies again to name the culprit.
-  double sum = s.box + s.eta;
-  for (const Body& b : s.bodies)
-    sum += b.R.x + b.R.y + b.R.z + b.P.x + b.P.y + b.P.z + b.q.w + b.q.x + b.q.y + b.q.z + b.pi.w + b.pi.x +
-           b.pi.y + b.pi.z;
-  if (!std::isfinite(sum) || std::isinf(sum)) {
+void guard_state(const System& s, const Params& p, double max_cut, ThreadPool* pool) {
+  // A branch-free test per body range decides (independent of the thread count: a logical or); only a
+  // failure walks the bodies again to name the culprit.
+  std::atomic<bool> nonfinite{false};
+  parallel_ranges(pool, s.bodies.size(), [&](size_t lo, size_t hi) {
+    bool any = false;
+    for (size_t i = lo; i < hi; ++i) {
+      const Body& b = s.bodies[i];
+      const double v[14] = {b.R.x, b.R.y, b.R.z, b.P.x, b.P.y, b.P.z, b.q.w, b.q.x, b.q.y, b.q.z, b.pi.w, b.pi.x, b.pi.y, b.pi.z};
+      for (double x : v) any |= !std::isfinite(x);
+    }
+    if (any) nonfinite.store(true);
+  });
+  if (nonfinite.load() || !std::isfinite(s.box) || !std::isfinite(s.eta)) {
     std::string what;
     if (!std::isfinite(s.box)) what = "the box side is " + num(s.box);
     else if (!std::isfinite(s.eta)) what = "the barostat variable eta is " + num(s.eta);
@@ -173,7 +182,7 @@ void guard_state(const System& s, const Params& p, double max_cut) {
       else if (!(std::isfinite(b.q.w) && finite3(b.q.x, b.q.y, b.q.z))) what = body + "orientation is not finite";
       else if (!(std::isfinite(b.pi.w) && finite3(b.pi.x, b.pi.y, b.pi.z))) what = body + "angular momentum is not finite";
     }
-    if (what.empty()) what = "the state is not finite (sum of coordinates " + num(sum) + ")";
+    if (what.empty()) what = "the state is not finite";
     throw GuardError(at_step(s.step) + "guard: " + what + ": the integration diverged; " + remedy(s, p));
   }
   if (!(s.box > 2.0 * max_cut))

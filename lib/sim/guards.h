@@ -85,7 +85,7 @@ double recommended_dt(const System& system, const Params& params);
 
 // Every-step guard: throws GuardError if the box side, eta or a body's position, momentum, orientation or
 // angular momentum is not finite, or if the box side is not above 2 x max_cut.
-void guard_state(const System& s, const Params& p, double max_cut);
+void guard_state(const System& s, const Params& p, double max_cut, ThreadPool* pool = nullptr);
 
 // Periodic guards (see the top of this file). coords must be the sphere positions of s.
 void guard_periodic(const System& s, const Params& p, const ContactScan& scan, const SphereCoords& coords,

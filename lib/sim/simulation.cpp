@@ -10,6 +10,7 @@
 #include "io/hash.h"
 #include "model/reduced_pressure.h"
 #include "model/sizes.h"
+#include "parallel/thread_pool.h"
 
 namespace fpk {
 
@@ -161,6 +162,9 @@ void Simulation::configure() {
   slot_of_.resize(n);
   for (size_t i = 0; i < n; ++i) slot_id_[i] = slot_of_[i] = static_cast<uint32_t>(i);
   for (std::vector<double>* v : {&x_, &y_, &z_, &ox_, &oy_, &oz_, &vx_, &vy_, &vz_}) v->assign(n, 0.0);
+  point_bodies_ = true;
+  for (const Body& b : sys_.bodies)
+    point_bodies_ = point_bodies_ && !sys_.templates[b.templ].rotates() && sys_.templates[b.templ].positions.size() == 1;
 }
 
 void Simulation::set_threads(int threads) {
@@ -172,6 +176,19 @@ void Simulation::set_threads(int threads) {
 }
 
 void Simulation::update_spheres(const System& s) {
+  if (point_bodies_) {
+    // Every body is one sphere at its centre: walk the slots (each thread writes its own contiguous range;
+    // the offsets stay zero), reading the bodies where they are.
+    parallel_ranges(pool_.get(), x_.size(), [&](size_t lo, size_t hi) {
+      for (size_t j = lo; j < hi; ++j) {
+        const Body& b = s.bodies[sphere_body_[j]];
+        const double inv_m = 1.0 / s.templates[b.templ].mass;
+        x_[j] = b.R.x; y_[j] = b.R.y; z_[j] = b.R.z;
+        vx_[j] = inv_m * b.P.x; vy_[j] = inv_m * b.P.y; vz_[j] = inv_m * b.P.z;
+      }
+    });
+    return;
+  }
   pool_->run([&](int t) {
     const size_t nb = s.bodies.size();
     const size_t lo = nb * t / pool_->size(), hi = nb * (t + 1) / pool_->size();
@@ -234,7 +251,7 @@ void Simulation::rebuild_neighbours(double box) {
 
 void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForces& forces, uint64_t seed) {
   if (par_.guards) {
-    guard_state(s, par_, list_.max_cut());  // before the neighbour list sees a non-finite position
+    guard_state(s, par_, list_.max_cut(), pool_.get());  // before the neighbour list sees a non-finite position
   } else if (!(s.box > 2.0 * list_.max_cut())) {  // the message is only built when it is needed
     throw GuardError("step " + std::to_string(s.step) + ": the box (side " + std::to_string(s.box) +
                      ") has shrunk below twice the largest cutoff " + std::to_string(list_.max_cut()) +
@@ -261,12 +278,14 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
     const size_t lo = nb * t / pool_->size(), hi = nb * (t + 1) / pool_->size();
     for (size_t i = lo; i < hi; ++i) {
       int128 sx = 0, sy = 0, sz = 0;
-      Vec3 torque;
+      Vec3 torque;  // zero for a body that does not rotate (its spheres sit at its centre)
+      const bool rotates = s.templates[s.bodies[i].templ].rotates();
       for (uint32_t id = body_first_[i]; id < body_first_[i + 1]; ++id) {
         const uint32_t j = slot_of_[id];
         sx += out_.fx[j];
         sy += out_.fy[j];
         sz += out_.fz[j];
+        if (!rotates) continue;
         const Vec3 f(static_cast<double>(out_.fx[j]) * to_force, static_cast<double>(out_.fy[j]) * to_force,
                      static_cast<double>(out_.fz[j]) * to_force);
         torque += cross(Vec3(ox_[j], oy_[j], oz_[j]), f);

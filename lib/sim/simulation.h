@@ -132,6 +132,7 @@ class Simulation {
   std::vector<uint32_t> slot_id_, slot_of_;
   std::vector<int32_t> sphere_body_, sphere_type_;
   std::vector<double> x_, y_, z_, ox_, oy_, oz_, vx_, vy_, vz_;
+  bool point_bodies_ = false;  // every body is a single sphere at its centre (the offsets stay zero)
 };
 
 }  // namespace fpk
