@@ -16,3 +16,13 @@ add_executable(fillerpack_cli
   cli/resume.cpp)
 set_target_properties(fillerpack_cli PROPERTIES OUTPUT_NAME fillerpack)
 target_link_libraries(fillerpack_cli PRIVATE fillerpack_core)
+
+# Benchmark harness (tools/bench, docs/performance.md); needs nothing beyond the core library.
+option(FPK_BENCH "Build the benchmark harness fillerpack_bench (and fillerpack_kernels if Google Benchmark is found)" ON)
+if(FPK_BENCH)
+  # The root enables testing after adding tools/; enabling it here too puts tools/bench's smoke test in CTest.
+  if(FPK_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,32 @@
+# Benchmark harness (docs/performance.md): fillerpack_bench times one scene through the public
+# Simulation API; fillerpack_kernels (Google Benchmark, only if it is installed) times the
+# neighbour-list build, the pair loop and a whole step on a 4000-sphere fluid.
+add_executable(fillerpack_bench
+  scene_bench.cpp
+  bench_options.cpp
+  bench_measure.cpp
+  bench_report.cpp
+  peak_memory.cpp)
+target_link_libraries(fillerpack_bench PRIVATE fillerpack_core)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(fillerpack_kernels kernels.cpp)
+  target_link_libraries(fillerpack_kernels PRIVATE fillerpack_core benchmark::benchmark)
+  target_compile_definitions(fillerpack_kernels PRIVATE FPK_BENCH_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+else()
+  message(STATUS "Google Benchmark not found: fillerpack_kernels is not built (Debian: apt-get install libbenchmark-dev)")
+endif()
+
+# One fast test keeps the tool from rotting: 50 steps of 216 spheres must report a speed.
+# (The root enables testing after tools/ is added, so this directory enables it for itself.)
+if(FPK_BUILD_TESTS)
+  enable_testing()
+  add_test(NAME bench_smoke
+           COMMAND fillerpack_bench ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene --warmup 10 --steps 50 --threads 2)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION "speed +[0-9.]+ steps/s, [0-9.e+]+ sphere-steps/s")
+  add_test(NAME bench_bad_option_is_reported COMMAND fillerpack_bench ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene --steps 0)
+  set_tests_properties(bench_bad_option_is_reported PROPERTIES TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION "option --steps: '0' is not a whole number in 1\\.\\.")
+endif()

@@ -1,0 +1,107 @@
+// Google Benchmark kernels on the 4000-sphere fluid of scenes/spheres4000.scene (p* = 1, xi ~ 0.21):
+//   BM_VerletListBuild  one Verlet-list build (fpk::VerletList::build, no thread pool)
+//   BM_PairForces       the pair loop of a step, timed by Simulation::phase_times().pair
+//   BM_Step             one whole Simulation::step
+// items/s is sphere-steps/s (for the list build: spheres listed per second). The pair loop is timed through
+// the public Simulation API rather than by calling fpk::PairForces::compute directly, so the kernels keep
+// compiling while the engine's internals change; the list build uses only VerletList's public interface.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/scene_file.h"
+#include "neighbor/verlet_list.h"
+#include "sim/simulation.h"
+
+namespace {
+
+constexpr uint64_t kWarmupSteps = 500;  // from the lattice start to a fluid, so the list is a fluid's
+
+// One equilibrated fluid, shared by all kernels (building and warming it takes about a second).
+fpk::Simulation& fluid() {
+  static std::unique_ptr<fpk::Simulation> sim = [] {
+    fpk::Scene sc = fpk::load_scene_file(FPK_BENCH_SCENES_DIR "/spheres4000.scene");
+    auto s = std::make_unique<fpk::Simulation>(sc.system, sc.params);
+    s->run(kWarmupSteps);
+    return s;
+  }();
+  return *sim;
+}
+
+// Sphere coordinates of a free-sphere system: each body is one sphere at its centre R.
+struct FreeSphereCoords {
+  std::vector<double> x, y, z;
+  std::vector<int32_t> body, type;
+  // Field by field from a zeroed struct, so fields the engine adds later (such as a slot -> id map) stay null.
+  fpk::SphereCoords view() const {
+    fpk::SphereCoords v{};
+    v.x = x.data();
+    v.y = y.data();
+    v.z = z.data();
+    v.body = body.data();
+    v.type = type.data();
+    v.count = x.size();
+    return v;
+  }
+};
+
+FreeSphereCoords coords_of(const fpk::System& s) {
+  FreeSphereCoords c;
+  for (size_t i = 0; i < s.bodies.size(); ++i) {
+    const fpk::Body& b = s.bodies[i];
+    c.x.push_back(b.R.x);
+    c.y.push_back(b.R.y);
+    c.z.push_back(b.R.z);
+    c.body.push_back(static_cast<int32_t>(i));
+    c.type.push_back(s.templates[b.templ].sphere_types.at(0));
+  }
+  return c;
+}
+
+void BM_VerletListBuild(benchmark::State& state) {
+  fpk::Simulation& sim = fluid();
+  const FreeSphereCoords c = coords_of(sim.system());
+  const int ntypes = static_cast<int>(sim.system().types.size());
+  std::vector<double> cut;
+  for (int a = 0; a < ntypes; ++a)
+    for (int b = 0; b < ntypes; ++b) cut.push_back(sim.cutoff(a, b));
+  fpk::VerletList list;
+  list.configure(cut, ntypes, sim.params().skin);
+  for (auto _ : state) {
+    list.build(c.view(), sim.system().box);
+    benchmark::DoNotOptimize(list.pair_count());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * c.x.size()));
+  state.counters["pairs"] = static_cast<double>(list.pair_count());
+  state.SetLabel("items/s = spheres listed/s");
+}
+
+void BM_PairForces(benchmark::State& state) {
+  fpk::Simulation& sim = fluid();
+  sim.set_threads(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const double before = sim.phase_times().pair;
+    sim.step();
+    state.SetIterationTime(sim.phase_times().pair - before);
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * sim.system().sphere_count()));
+  state.SetLabel("items/s = sphere-steps/s");
+}
+
+void BM_Step(benchmark::State& state) {
+  fpk::Simulation& sim = fluid();
+  sim.set_threads(static_cast<int>(state.range(0)));
+  for (auto _ : state) sim.step();
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * sim.system().sphere_count()));
+  state.SetLabel("items/s = sphere-steps/s");
+}
+
+}  // namespace
+
+BENCHMARK(BM_VerletListBuild)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PairForces)->ArgName("threads")->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Step)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
