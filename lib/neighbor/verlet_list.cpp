@@ -25,10 +25,10 @@ void VerletList::configure(std::vector<double> cut, int ntypes, double skin) {
   ref_box_ = 0.0;
 }
 
-int VerletList::cells_per_side(double box, size_t n) const {
-  // Cells at least list_range wide, but never many more than spheres: a huge, nearly empty box (or a
+int VerletList::cells_per_side(double box, size_t n, double range) const {
+  // Cells at least `range` wide, but never many more than spheres: a huge, nearly empty box (or a
   // corrupt one) must not allocate gigabytes. Larger cells only add candidates, never drop a pair.
-  const double by_range = box / (max_cut_ + skin_);
+  const double by_range = box / range;
   const double cap = std::max(3.0, std::ceil(2.0 * std::cbrt(static_cast<double>(n))));
   if (!(by_range >= 0.0)) throw Error("neighbour list: box side " + std::to_string(box) + " is not a positive number");
   const int cells = static_cast<int>(std::min(by_range, cap));
@@ -57,7 +57,7 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
   const size_t n = s.count;
   const double inv_box = 1.0 / box;
   CellGrid g;
-  g.side = std::max(1, cells_per_side(box, n));
+  g.side = std::max(1, cells_per_side(box, n, max_cut_ + skin_));
   std::vector<double> fx(n), fy(n), fz(n);
   wrap_fractions(s.x, n, inv_box, fx.data());
   wrap_fractions(s.y, n, inv_box, fy.data());
@@ -88,9 +88,29 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   ref_box_ = box;
   ++builds_;
 
-  grid_.side = cells_per_side(box, n);
+  // Size classes: when the list ranges of the type pairs present differ by more than 1.5x (a 6:1 mixture:
+  // 2.4 against 13), a grid sized by the largest would give small spheres hundreds of candidates, or fall
+  // back to all pairs. The grid is then sized by the smallest range, each type has its own cell lists, and a
+  // pair of types is searched over its own stencil from the rarer type's side (few big spheres each look at a
+  // wide stencil of small ones, instead of many small spheres at a wide stencil of mostly empty cells).
+  std::vector<size_t> per_type(ntypes_, 0);
+  for (size_t i = 0; i < n; ++i) ++per_type[s.type[i]];
+  double min_range = 0.0, max_range = 0.0;
+  for (int a = 0; a < ntypes_; ++a)
+    for (int b = 0; b < ntypes_; ++b) {
+      if (per_type[a] == 0 || per_type[b] == 0) continue;
+      const double r = std::sqrt(list_cut2_[a * ntypes_ + b]);
+      min_range = min_range == 0.0 ? r : std::min(min_range, r);
+      max_range = std::max(max_range, r);
+    }
+  const bool by_class = ntypes_ > 1 && max_range > 1.5 * min_range;
+  grid_.side = by_class ? cells_per_side(box, n, min_range) : cells_per_side(box, n, max_cut_ + skin_);
   if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_);
   const int cells = grid_.side;
+  if (by_class && cells > 0) {
+    build_by_class(s, box, pool, per_type);
+    return;
+  }
 
   // When the slots are already in cell order (the simulation sorts them just before a build), every slot
   // of a lower cell is a lower slot, the cells of a z column are consecutive slots, and a candidate range
@@ -203,6 +223,10 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   };
   if (pool) pool->run(build_part);
   else build_part(0);
+  join_parts(n, parts, s);
+}
+
+void VerletList::join_parts(size_t n, int parts, const SphereCoords& s) {
   size_t total = 0;
   for (int t = 0; t < parts; ++t) total += part_used_[t];
   if (total >= (size_t{1} << 32))
@@ -227,6 +251,90 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
                   std::to_string(degree[i]) + " neighbours within r_c + skin (limit " +
                   std::to_string(kMaxNeighboursPerSphere) +
                   "): the system is far too dense or the cutoff far too large");
+}
+
+void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* pool,
+                                const std::vector<size_t>& per_type) {
+  const size_t n = s.count;
+  const int cells = grid_.side, nt = ntypes_;
+  const size_t ncell = static_cast<size_t>(cells) * cells * cells;
+  // Cell lists per type: the slots of type t in cell c are type_sorted[t][type_head[t][c] .. [c + 1]).
+  std::vector<std::vector<uint32_t>> type_head(nt, std::vector<uint32_t>(ncell + 1, 0)), type_sorted(nt);
+  for (size_t i = 0; i < n; ++i) ++type_head[s.type[i]][grid_.cell_of[i] + 1];
+  for (int t = 0; t < nt; ++t) {
+    for (size_t c = 0; c < ncell; ++c) type_head[t][c + 1] += type_head[t][c];
+    type_sorted[t].resize(per_type[t]);
+  }
+  {
+    std::vector<std::vector<uint32_t>> fill(nt);
+    for (int t = 0; t < nt; ++t) fill[t].assign(type_head[t].begin(), type_head[t].end() - 1);
+    for (size_t k = 0; k < n; ++k) {  // grid_.sorted is in cell order: each type's list is too
+      const uint32_t i = grid_.sorted[k];
+      type_sorted[s.type[i]][fill[s.type[i]][grid_.cell_of[i]]++] = i;
+    }
+  }
+  // A pair of types a != b is listed from the type with fewer spheres (ties: the lower type); a pair of the
+  // same type under the lower slot. Every pair once.
+  auto searches = [&](int a, int b) {
+    if (a == b) return true;
+    return per_type[a] < per_type[b] || (per_type[a] == per_type[b] && a < b);
+  };
+  const double cell_side = box / cells, box2 = box * box;
+  std::vector<int> reach(nt * nt, 0);
+  for (int a = 0; a < nt; ++a)
+    for (int b = 0; b < nt; ++b)
+      reach[a * nt + b] = static_cast<int>(std::ceil(std::sqrt(list_cut2_[a * nt + b]) / cell_side));
+  // Where the stencil would cover the box (2 reach + 1 >= cells), every cell is visited once instead (a wider
+  // stencil would visit a cell twice).
+  const double* fx = frac_x_.data();
+  const double* fy = frac_y_.data();
+  const double* fz = frac_z_.data();
+  const int parts = pool ? pool->size() : 1;
+  part_neighbours_.resize(parts);
+  part_used_.assign(parts, 0);
+  offsets_.assign(n + 1, 0);
+  auto build_part = [&](int t) {
+    std::vector<uint32_t>& out = part_neighbours_[t];
+    size_t used = 0;
+    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
+    for (size_t i = lo; i < hi; ++i) {
+      const int a = s.type[i];
+      const int32_t bi = s.body[i];
+      const uint32_t ci = grid_.cell_of[i];
+      const int cz = static_cast<int>(ci % cells), cy = static_cast<int>((ci / cells) % cells),
+                cx = static_cast<int>(ci / (static_cast<size_t>(cells) * cells));
+      for (int b = 0; b < nt; ++b) {
+        if (per_type[b] == 0 || !searches(a, b)) continue;
+        const double cut2 = list_cut2_[a * nt + b];
+        const int r = reach[a * nt + b];
+        const bool all = 2 * r + 1 >= cells;
+        const int from = all ? 0 : -r, to = all ? cells - 1 : r;
+        for (int ox = from; ox <= to; ++ox)
+          for (int oy = from; oy <= to; ++oy)
+            for (int oz = from; oz <= to; ++oz) {
+              const int nx = all ? ox : (cx + ox + cells) % cells, ny = all ? oy : (cy + oy + cells) % cells,
+                        nz = all ? oz : (cz + oz + cells) % cells;
+              const size_t c = (static_cast<size_t>(nx) * cells + ny) * cells + nz;
+              const uint32_t k0 = type_head[b][c], k1 = type_head[b][c + 1];
+              if (out.size() < used + (k1 - k0)) out.resize(2 * (used + (k1 - k0)) + 64);
+              for (uint32_t k = k0; k < k1; ++k) {
+                const uint32_t j = type_sorted[b][k];
+                double dx = fx[i] - fx[j], dy = fy[i] - fy[j], dz = fz[i] - fz[j];
+                dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
+                dy -= static_cast<double>((dy > 0.5) - (dy < -0.5));
+                dz -= static_cast<double>((dz > 0.5) - (dz < -0.5));
+                out[used] = j;
+                used += (a != b || j > i) & (s.body[j] != bi) & ((dx * dx + dy * dy + dz * dz) * box2 < cut2);
+              }
+            }
+      }
+      offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global in join_parts
+    }
+    part_used_[t] = used;
+  };
+  if (pool) pool->run(build_part);
+  else build_part(0);
+  join_parts(n, parts, s);
 }
 
 bool VerletList::needs_rebuild(const SphereCoords& s, double box) const {

@@ -43,7 +43,9 @@ class VerletList {
   void spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order) const;
   bool needs_rebuild(const SphereCoords& s, double box) const;
 
-  // Pairs (i, neighbours[k]) for k in [offsets[i], offsets[i+1]), neighbours[k] > i.
+  // Pairs (i, neighbours[k]) for k in [offsets[i], offsets[i+1]), each pair once: neighbours[k] > i, except
+  // with size classes (a large size ratio, see build()), where a pair of different types is listed under
+  // the sphere of the rarer type.
   const std::vector<uint32_t>& offsets() const { return offsets_; }
   const std::vector<uint32_t>& neighbours() const { return neighbours_; }
   size_t pair_count() const { return neighbours_.size(); }
@@ -64,7 +66,9 @@ class VerletList {
     std::vector<uint32_t> head, sorted;  // slots of cell c: sorted[head[c] .. head[c+1])
     std::vector<uint32_t> cell_of;
   };
-  int cells_per_side(double box, size_t n) const;
+  int cells_per_side(double box, size_t n, double range) const;
+  void build_by_class(const SphereCoords& s, double box, ThreadPool* pool, const std::vector<size_t>& per_type);
+  void join_parts(size_t n, int parts, const SphereCoords& s);
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const;
 
   std::vector<uint32_t> offsets_, neighbours_;

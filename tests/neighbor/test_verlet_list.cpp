@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <utility>
@@ -56,11 +57,42 @@ TEST(VerletList, CellListFindsExactlyTheBruteForcePairs) {
     std::set<std::pair<uint32_t, uint32_t>> got;
     for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
       for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-        EXPECT_GT(list.neighbours()[k], i);
-        got.insert({static_cast<uint32_t>(i), list.neighbours()[k]});
+        const uint32_t j = list.neighbours()[k];
+        got.insert({std::min<uint32_t>(static_cast<uint32_t>(i), j), std::max<uint32_t>(static_cast<uint32_t>(i), j)});
       }
     EXPECT_EQ(got.size(), list.pair_count()) << "a pair is listed twice, box " << box;
     EXPECT_EQ(got, brute_force(c, box, cut, 0.3)) << "box " << box;
+  }
+}
+
+// A 6:1 size ratio: the list is built with size classes (a grid for the small pairs, a wide stencil from the
+// rare big spheres' side). With the slots sorted by cell first, as the simulation does, and without.
+TEST(VerletList, SizeClassesFindExactlyTheBruteForcePairs) {
+  const std::vector<double> cut = {2.1, 7.4, 7.4, 12.7};
+  for (bool sorted : {false, true}) {
+    Cloud c = random_cloud(3000, 40.0, 23);
+    for (size_t i = 0; i < c.type.size(); ++i) c.type[i] = i % 50 == 0 ? 1 : 0;  // 2% big spheres
+    VerletList list;
+    list.configure(cut, 2, 0.3);
+    if (sorted) {
+      std::vector<uint32_t> order;
+      list.spatial_order(c.coords(), 40.0, order);
+      Cloud s = c;
+      for (size_t k = 0; k < order.size(); ++k) {
+        s.x[k] = c.x[order[k]], s.y[k] = c.y[order[k]], s.z[k] = c.z[order[k]];
+        s.body[k] = c.body[order[k]], s.type[k] = c.type[order[k]];
+      }
+      c = s;
+    }
+    list.build(c.coords(), 40.0);
+    std::set<std::pair<uint32_t, uint32_t>> got;
+    for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
+      for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+        const uint32_t j = list.neighbours()[k];
+        got.insert({std::min<uint32_t>(static_cast<uint32_t>(i), j), std::max<uint32_t>(static_cast<uint32_t>(i), j)});
+      }
+    EXPECT_EQ(got.size(), list.pair_count()) << "a pair is listed twice, sorted " << sorted;
+    EXPECT_EQ(got, brute_force(c, 40.0, cut, 0.3)) << "sorted " << sorted;
   }
 }
 
