@@ -16,7 +16,28 @@ inline double nearest_image(double d) {
   d = d > 0.5 ? d - 1.0 : d;
   return d < -0.5 ? d + 1.0 : d;
 }
+// floor(t) for |t| < 1e9 (clamped beyond, no overflowing conversion), vectorisable where GCC's floor is not.
+inline double floor_small(double t) {
+  t = t < -1e9 ? -1e9 : (t > 1e9 ? 1e9 : t);
+  const double f = static_cast<double>(static_cast<int32_t>(t));
+  return f > t ? f - 1.0 : f;
+}
+
 }  // namespace
+
+FPK_CLONES
+void list_distances(const double* __restrict x, const double* __restrict y, const double* __restrict z, size_t i,
+                    const uint32_t* __restrict js, size_t count, double box, double inv_box, double* __restrict r2) {
+  const double xi = x[i], yi = y[i], zi = z[i];
+  for (size_t k = 0; k < count; ++k) {
+    const uint32_t j = js[k];
+    double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+    dx -= box * floor_small(dx * inv_box + 0.5);
+    dy -= box * floor_small(dy * inv_box + 0.5);
+    dz -= box * floor_small(dz * inv_box + 0.5);
+    r2[k] = dx * dx + dy * dy + dz * dz;
+  }
+}
 
 FPK_CLONES
 void wrap_fractions(const double* __restrict x, size_t n, double inv_box, double* __restrict out) {

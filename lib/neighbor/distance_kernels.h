@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace fpk {
 
@@ -19,5 +20,10 @@ void run_distances(const double* fx, const double* fy, const double* fz, size_t 
 // ref the wrapped fractional positions at the last build.
 double max_fraction_displacement2(const double* x, const double* y, const double* z, const double* ref_x,
                                   const double* ref_y, const double* ref_z, size_t n, double inv_box);
+
+// r2[k] = |r_i - r_j|^2 under the minimum image for j = js[k], k < count: the same bits as the pair kernel's
+// separations (floor by int32 truncation, exact for the |t| < 1e9 that a finite state gives).
+void list_distances(const double* x, const double* y, const double* z, size_t i, const uint32_t* js, size_t count,
+                    double box, double inv_box, double* r2);
 
 }  // namespace fpk

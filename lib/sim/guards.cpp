@@ -8,6 +8,7 @@
 
 #include "math/det_math.h"
 #include "model/sizes.h"
+#include "neighbor/distance_kernels.h"
 #include "parallel/thread_pool.h"
 
 namespace fpk {
@@ -65,19 +66,17 @@ ContactScan scan_contacts(const SphereCoords& coords, double box, const VerletLi
   std::vector<size_t> inside(nthreads, 0);
   pool.run([&](int t) {
     std::vector<Best>& b = best[t];
+    std::vector<double> d2;
     size_t count = 0;
     for (size_t i = bounds[t]; i < bounds[t + 1]; ++i) {
       const int ti = coords.type[i];
+      const size_t len = offsets[i + 1] - offsets[i];
+      if (d2.size() < len) d2.resize(2 * len);
+      list_distances(coords.x, coords.y, coords.z, i, nbr + offsets[i], len, box, inv_box, d2.data());
       for (uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
         const uint32_t j = nbr[k];
         const int tj = coords.type[j];
-        double dx = coords.x[i] - coords.x[j];
-        double dy = coords.y[i] - coords.y[j];
-        double dz = coords.z[i] - coords.z[j];
-        dx -= box * std::floor(dx * inv_box + 0.5);
-        dy -= box * std::floor(dy * inv_box + 0.5);
-        dz -= box * std::floor(dz * inv_box + 0.5);
-        const double r2 = dx * dx + dy * dy + dz * dz;
+        const double r2 = d2[k - offsets[i]];
         if (!(r2 < forces.coeff(ti, tj).r_cut2)) continue;
         ++count;
         const int a = ti < tj ? ti : tj, c = ti < tj ? tj : ti;
@@ -212,11 +211,18 @@ void guard_periodic(const System& s, const Params& p, const ContactScan& scan, c
   }
   const ContactScan::Closest* c = scan.stiffest();
   if (c && !(c->omega * p.dt <= kOmegaDtMax)) {
-    const int ti = coords.type[c->i], tj = coords.type[c->j];
+    // c->i, c->j are sphere ids; the coordinate arrays are by slot.
+    auto slot_of = [&](uint32_t id) {
+      size_t k = 0;
+      while (coords.id && k < coords.count && coords.id[k] != id) ++k;
+      return coords.id ? k : static_cast<size_t>(id);
+    };
+    const size_t si = slot_of(c->i), sj = slot_of(c->j);
+    const int ti = coords.type[si], tj = coords.type[sj];
     throw GuardError(at_step(s.step) + "guard: time step too large for the stiffest contact: omega dt = " +
                      num(c->omega * p.dt) + " > " + num(kOmegaDtMax) + " (spheres " + std::to_string(c->i) + " and " +
-                     std::to_string(c->j) + " of bodies " + std::to_string(coords.body[c->i]) + " and " +
-                     std::to_string(coords.body[c->j]) + ", types " + s.types[ti].name + "-" + s.types[tj].name +
+                     std::to_string(c->j) + " of bodies " + std::to_string(coords.body[si]) + " and " +
+                     std::to_string(coords.body[sj]) + ", types " + s.types[ti].name + "-" + s.types[tj].name +
                      ", at r = " + num(c->r) + ", omega = sqrt(k/mu) = " + num(c->omega) + ", dt = " + num(p.dt) +
                      "); " + remedy(s, p));
   }

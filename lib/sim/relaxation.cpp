@@ -47,7 +47,7 @@ const RelaxationReport& Simulation::relax_start() {
   const double s0 = kRelaxStartForce / relax_.force_before;
   if (!(s0 >= kRelaxMinScale))
     throw GuardError("step 0: start-up relaxation: spheres " + std::to_string(c->i) + " and " + std::to_string(c->j) +
-                     " (bodies " + std::to_string(sphere_body_[c->i]) + " and " + std::to_string(sphere_body_[c->j]) +
+                     " (bodies " + std::to_string(sphere_body_[slot_of_[c->i]]) + " and " + std::to_string(sphere_body_[slot_of_[c->j]]) +
                      ") are at r = " + std::to_string(c->r) + " with a pair force of " +
                      std::to_string(relax_.force_before) + " F0: they almost coincide; use a larger lattice_spacing or box");
 
