@@ -159,13 +159,21 @@ BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m)
     // centres. The DPD forces average to zero virial, but their instantaneous virial is white noise
     // (variance ~ 1/dt) that would kick the barostat with no matching friction on eta (they act on
     // peculiar velocities) and heat the system: 64 26-sphere cubes ran 9% hot with it.
-    double cx = dx, cy = dy, cz = dz;
+    //
+    // (R_a - R_b) = (r_a - r_b) - d_a + d_b rounds differently from the negation of (R_b - R_a): the pair is
+    // taken from its lower sphere id a to the higher b, whichever slot comes first (slots are re-sorted at
+    // every rebuild), so that the virial, like the forces (exact negations), depends on no slot order.
+    double w;
     if (kOffsets) {
-      cx = cx - ox[i] + ox[j];
-      cy = cy - oy[i] + oy[j];
-      cz = cz - oz[i] + oz[j];
+      const bool forward = reads.id[i] < reads.id[j];
+      const double sgn = forward ? 1.0 : -1.0;  // exact negations
+      const uint32_t lo = forward ? i : j, hi = forward ? j : i;
+      const double ax = sgn * dx, ay = sgn * dy, az = sgn * dz;
+      const double cx = ax - ox[lo] + ox[hi], cy = ay - oy[lo] + oy[hi], cz = az - oz[lo] + oz[hi];
+      w = fc * (cx * (sgn * ex) + cy * (sgn * ey) + cz * (sgn * ez));
+    } else {
+      w = fc * (dx * ex + dy * ey + dz * ez);  // the same either way round: products of exact negations
     }
-    const double w = fc * (cx * ex + cy * ey + cz * ez);
     const bool ok_w = ok_f & (std::fabs(w) < max_e);
     QW[q] = static_cast<int64_t>((ok_w ? w : 0.0) * e_to_fixed);
     bool ok = ok_w;

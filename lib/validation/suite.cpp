@@ -204,8 +204,8 @@ std::vector<std::string> suite_failures(const SuiteResult& r) {
       if (!(std::fabs(pp.run.xi.stat.mean - b.run.xi.stat.mean) < 3.0 * e))
         f.push_back(what + fmt(": the cutoff modes disagree, xi %.5f vs %.5f (more than 3 combined error bars)",
                                pp.run.xi.stat.mean, b.run.xi.stat.mean));
-      if (b.ratio >= 6 && !(pp.run.sphere_steps_per_second > b.run.sphere_steps_per_second))
-        f.push_back(what + ": the per-pair cutoff mode is not faster than the global one at 6:1");
+      // (Which mode is faster is a benchmark's question, tools/bench/scenes/binary6to1*.scene, not a
+      // validation criterion: a wall-clock comparison on a shared machine can fail for no physical reason.)
     }
   }
   return f;

@@ -107,12 +107,17 @@ Result reference(const Scene& s, const FixedPointScale& sc, bool noise, bool ene
       r.heavy += std::fabs(t.total) > sc.heavy_pair_force;
       const double q = t.total * sc.force_to_fixed;
       const int64_t q3[3] = {static_cast<int64_t>(q * ex), static_cast<int64_t>(q * ey), static_cast<int64_t>(q * ez)};
-      for (int a = 0; a < 3; ++a) {
-        r.f[3 * i + a] += q3[a];
-        r.f[3 * j + a] -= q3[a];
+      for (int c = 0; c < 3; ++c) {
+        r.f[3 * i + c] += q3[c];
+        r.f[3 * j + c] -= q3[c];
       }
-      const double cx = d[0] - s.ox[i] + s.ox[j], cy = d[1] - s.oy[i] + s.oy[j], cz = d[2] - s.oz[i] + s.oz[j];
-      const double w = t.conservative * (cx * ex + cy * ey + cz * ez);
+      // The virial from the lower sphere id to the higher (the order the list had before slots were sorted).
+      const bool fwd = s.id[i] < s.id[j];
+      const size_t a = fwd ? i : j, b = fwd ? j : i;
+      const double g = fwd ? 1.0 : -1.0;
+      const double cx = g * d[0] - s.ox[a] + s.ox[b], cy = g * d[1] - s.oy[a] + s.oy[b],
+                   cz = g * d[2] - s.oz[a] + s.oz[b];
+      const double w = t.conservative * (cx * (g * ex) + cy * (g * ey) + cz * (g * ez));
       if (!(std::fabs(w) < sc.max_pair_energy)) {
         fail();
         continue;
@@ -225,6 +230,32 @@ TEST(PairKernel, OutOfRangePairsAreFlaggedTheSameWay) {
     if (!k) continue;
     expect_same(ref, run_kernel(k, s, sc, true, true, 2), isa);
   }
+}
+
+// The slots are re-sorted at every list rebuild, so a pair is visited from either sphere: reversing the slot
+// order (and so the orientation of every listed pair) must not change a bit of the forces, virial or energy.
+TEST(PairKernel, SlotOrderChangesNothing) {
+  const Scene s = make_scene(1200, 2, false, true, 12.0, 99);
+  Scene r = s;  // the same spheres in reverse slot order, ids kept
+  const size_t n = s.n;
+  for (size_t k = 0; k < n; ++k) {
+    const size_t o = n - 1 - k;
+    r.x[k] = s.x[o], r.y[k] = s.y[o], r.z[k] = s.z[o], r.vx[k] = s.vx[o], r.vy[k] = s.vy[o], r.vz[k] = s.vz[o];
+    r.ox[k] = s.ox[o], r.oy[k] = s.oy[o], r.oz[k] = s.oz[o], r.body[k] = s.body[o], r.type[k] = s.type[o];
+    r.id[k] = s.id[o];
+  }
+  r.list.build({r.x.data(), r.y.data(), r.z.data(), r.body.data(), r.type.data(), n, r.id.data()}, r.box);
+  FixedPointScale sc = FixedPointScale::make(1.0, 0.8);
+  // A virial resolution of 2^-50 kT instead of 2^-32, so that a last-bit difference of one pair's virial
+  // shows in the sum (pair virials stay far below 2^12 kT here).
+  sc.energy_to_fixed = 0x1p50;
+  sc.max_pair_energy = 4096.0;
+  const PairRangeKernel k = pair_kernel_for(12, true, false, true, true);
+  const Result a = run_kernel(k, s, sc, true, true, 1), b = run_kernel(k, r, sc, true, true, 1);
+  EXPECT_TRUE(a.virial == b.virial);
+  EXPECT_TRUE(a.energy == b.energy);
+  for (size_t q = 0; q < n; ++q)
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(a.f[3 * q + c], b.f[3 * (n - 1 - q) + c]) << "sphere slot " << q;
 }
 
 }  // namespace
