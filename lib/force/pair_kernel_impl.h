@@ -3,11 +3,12 @@
 // (the includer wraps it in an anonymous namespace), so no function compiled for
 // a wider ISA can stand in for the baseline one at link time.
 //
-// Per sphere i, five passes, so that the costly ones have no branches and vectorise:
-//   1. separations to all list neighbours (vector);
-//   2. the indices of the pairs inside their cutoff, compacted (scalar, branch-free);
-//   3. for those pairs: r, rhat, pair noise, the force law (vector);
-//   4. fixed-point conversion, range checks, sums into the thread's integer buffers (scalar).
+// Three passes, so that the costly one has no branches and vectorises:
+//   1. per sphere i, the separations to its list neighbours; the pairs inside their cutoff are
+//      compacted (branch-free) into a batch that spans several spheres (scalar);
+//   2. for the batch: r, rhat, pair noise, the force law, fixed-point conversion and range
+//      checks (vector: batch_forces);
+//   3. the integer sums into the thread's buffers (scalar: batch_sums).
 // The arithmetic of a pair is exactly that of pair_terms() (pair_law.h) and
 // pair_noise() (rng/philox.h) and the sums are integers, so the passes change no
 // bit of the result; tests/force/test_pair_kernel.cpp checks that.
