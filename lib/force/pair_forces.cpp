@@ -34,9 +34,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
     for (size_t i = 0; i < n; ++i) identity[i] = static_cast<uint32_t>(i);
     id = identity.data();
   }
-  bool offsets_used = false;
-  for (size_t i = 0; i < n && !offsets_used; ++i)
-    offsets_used = in.off_x[i] != 0.0 || in.off_y[i] != 0.0 || in.off_z[i] != 0.0;
+  const bool offsets_used = in.offsets;
 
   const PairKernelArgs args{in.coords.x, in.coords.y, in.coords.z, offsets_used ? in.off_x : nullptr,
                             offsets_used ? in.off_y : nullptr, offsets_used ? in.off_z : nullptr,

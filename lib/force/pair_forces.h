@@ -25,6 +25,7 @@ struct PairInputs {
   SphereCoords coords;                       // world positions r_i = R_body + d_i
   const double *off_x, *off_y, *off_z;       // d_i = r_i - R_body (not wrapped), for the molecular virial
   const double *vel_x, *vel_y, *vel_z;       // sphere velocities
+  bool offsets = true;                       // false when every d_i is zero (no body rotates): the virial skips them
   double box = 0.0;
   uint64_t step = 0;                         // noise counter: the step whose forces these are
   uint64_t seed = 0;

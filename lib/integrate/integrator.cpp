@@ -63,24 +63,30 @@ void kick_rotate_drift(System& s, const BodyLoads& loads, double half, double h,
   s.box = d.box;
 }
 
-// The closing half kicks; returns sum P^2 / M of the kicked momenta (summed in body order).
-double kick_and_sum_kinetic(System& s, const BodyLoads& loads, double half, ThreadPool* pool) {
-  const size_t nb = s.bodies.size();
+// Sum over bodies of term(i), each term computed on the pool's threads (term may also update body i), added
+// in body order: the same bits as one serial loop, for any thread count.
+template <class Term>
+double sum_over_bodies(size_t nb, ThreadPool* pool, const Term& term) {
   thread_local std::vector<double> scratch;
   std::vector<double>& terms = scratch;  // the caller's: a worker naming `scratch` would get its own
   terms.resize(nb);
   parallel_ranges(pool, nb, [&](size_t lo, size_t hi) {
-    for (size_t i = lo; i < hi; ++i) {
-      Body& b = s.bodies[i];
-      const BodyTemplate& t = s.templates[b.templ];
-      b.P += half * loads.force[i];
-      if (t.rotates()) kick_angular_no_squish(b, loads.torque[i], half);
-      terms[i] = norm2(b.P) / t.mass;
-    }
+    for (size_t i = lo; i < hi; ++i) terms[i] = term(i);
   });
   double k = 0.0;
   for (double v : terms) k += v;
   return k;
+}
+
+// The closing half kicks; returns sum P^2 / M of the kicked momenta (summed in body order).
+double kick_and_sum_kinetic(System& s, const BodyLoads& loads, double half, ThreadPool* pool) {
+  return sum_over_bodies(s.bodies.size(), pool, [&](size_t i) {
+    Body& b = s.bodies[i];
+    const BodyTemplate& t = s.templates[b.templ];
+    b.P += half * loads.force[i];
+    if (t.rotates()) kick_angular_no_squish(b, loads.torque[i], half);
+    return norm2(b.P) / t.mass;
+  });
 }
 
 void kick_linear(System& s, const BodyLoads& loads, double h, ThreadPool* pool) {
@@ -135,21 +141,8 @@ double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFu
 }  // namespace
 
 double translational_kinetic_x2(const System& s, ThreadPool* pool) {
-  const size_t nb = s.bodies.size();
-  if (!pool || pool->size() == 1) {
-    double k = 0.0;
-    for (const Body& b : s.bodies) k += norm2(b.P) / s.templates[b.templ].mass;
-    return k;
-  }
-  thread_local std::vector<double> scratch;
-  std::vector<double>& terms = scratch;  // the caller's: a worker naming `scratch` would get its own
-  terms.resize(nb);
-  parallel_ranges(pool, nb, [&](size_t lo, size_t hi) {
-    for (size_t i = lo; i < hi; ++i) terms[i] = norm2(s.bodies[i].P) / s.templates[s.bodies[i].templ].mass;
-  });
-  double k = 0.0;
-  for (double t : terms) k += t;  // body order, as without the pool
-  return k;
+  return sum_over_bodies(s.bodies.size(), pool,
+                         [&](size_t i) { return norm2(s.bodies[i].P) / s.templates[s.bodies[i].templ].mass; });
 }
 
 double instantaneous_pressure(const System& s, double virial, ThreadPool* pool) {

@@ -11,6 +11,16 @@
 
 namespace fpk {
 
+namespace {
+// box^2 |minimum image of (s_i - s_j)|^2 for wrapped fractional positions (|difference| < 1 per coordinate).
+inline double fraction_distance2(double dx, double dy, double dz, double box2) {
+  dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
+  dy -= static_cast<double>((dy > 0.5) - (dy < -0.5));
+  dz -= static_cast<double>((dz > 0.5) - (dz < -0.5));
+  return (dx * dx + dy * dy + dz * dz) * box2;
+}
+}  // namespace
+
 
 void VerletList::configure(std::vector<double> cut, int ntypes, double skin) {
   ntypes_ = ntypes;
@@ -137,11 +147,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       size_t m = 0;
       for (size_t k = 0; k < count; ++k) {
         const uint32_t j = js[k];
-        double dx = sxi - fx[j], dy = syi - fy[j], dz = szi - fz[j];
-        dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
-        dy -= static_cast<double>((dy > 0.5) - (dy < -0.5));
-        dz -= static_cast<double>((dz > 0.5) - (dz < -0.5));
-        const double r2 = (dx * dx + dy * dy + dz * dz) * box2;
+        const double r2 = fraction_distance2(sxi - fx[j], syi - fy[j], szi - fz[j], box2);
         o[m] = j;
         m += (j > i) & (s.body[j] != bi) & (r2 < cut2[s.type[j]]);
       }
@@ -319,12 +325,9 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
               if (out.size() < used + (k1 - k0)) out.resize(2 * (used + (k1 - k0)) + 64);
               for (uint32_t k = k0; k < k1; ++k) {
                 const uint32_t j = type_sorted[b][k];
-                double dx = fx[i] - fx[j], dy = fy[i] - fy[j], dz = fz[i] - fz[j];
-                dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
-                dy -= static_cast<double>((dy > 0.5) - (dy < -0.5));
-                dz -= static_cast<double>((dz > 0.5) - (dz < -0.5));
+                const double r2 = fraction_distance2(fx[i] - fx[j], fy[i] - fy[j], fz[i] - fz[j], box2);
                 out[used] = j;
-                used += (a != b || j > i) & (s.body[j] != bi) & ((dx * dx + dy * dy + dz * dz) * box2 < cut2);
+                used += (a != b || j > i) & (s.body[j] != bi) & (r2 < cut2);
               }
             }
       }

@@ -163,8 +163,12 @@ void Simulation::configure() {
   for (size_t i = 0; i < n; ++i) slot_id_[i] = slot_of_[i] = static_cast<uint32_t>(i);
   for (std::vector<double>* v : {&x_, &y_, &z_, &ox_, &oy_, &oz_, &vx_, &vy_, &vz_}) v->assign(n, 0.0);
   point_bodies_ = true;
-  for (const Body& b : sys_.bodies)
-    point_bodies_ = point_bodies_ && !sys_.templates[b.templ].rotates() && sys_.templates[b.templ].positions.size() == 1;
+  rigid_offsets_ = false;
+  for (const Body& b : sys_.bodies) {
+    const BodyTemplate& t = sys_.templates[b.templ];
+    point_bodies_ = point_bodies_ && !t.rotates() && t.positions.size() == 1;
+    rigid_offsets_ = rigid_offsets_ || t.rotates();  // only a rotating body's spheres sit off its centre
+  }
 }
 
 void Simulation::set_threads(int threads) {
@@ -265,7 +269,8 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
   const SphereCoords coords = this->coords();
   times_.neighbour += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), vx_.data(), vy_.data(), vz_.data(), s.box, s.step, seed};
+  PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), vx_.data(), vy_.data(), vz_.data(), rigid_offsets_,
+                s.box, s.step, seed};
   forces.compute(in, list_, *pool_, out_);
   times_.pair += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();

@@ -133,6 +133,7 @@ class Simulation {
   std::vector<int32_t> sphere_body_, sphere_type_;
   std::vector<double> x_, y_, z_, ox_, oy_, oz_, vx_, vy_, vz_;
   bool point_bodies_ = false;  // every body is a single sphere at its centre (the offsets stay zero)
+  bool rigid_offsets_ = true;  // some body rotates, so some sphere may sit off its centre (the virial needs them)
 };
 
 }  // namespace fpk
