@@ -35,7 +35,8 @@ Isa best_isa() {
 void PairKernelScratch::prepare(PairKernelState& k, int64_t* forces, size_t longest_list) {
   const size_t capacity = kPairBatch + longest_list;
   // One block, each array 64-byte aligned (a multiple of 8 entries): the force pass uses full vectors.
-  const size_t stride = (capacity + 7) / 8 * 8;
+  // Eight entries of slack: the AVX-512 separation pass stores whole vectors past the batch's end.
+  const size_t stride = (capacity + 8 + 7) / 8 * 8;
   const size_t bytes = stride * PairKernelState::kBatchBytesPerPair + 64;
   if (bytes_.size() < bytes) bytes_.assign(bytes, 0);
   k = PairKernelState();

@@ -5,14 +5,16 @@
 //
 // Three passes, so that the costly one has no branches and vectorises:
 //   1. per sphere i, the separations to its list neighbours; the pairs inside their cutoff are
-//      compacted (branch-free) into a batch that spans several spheres (scalar);
+//      compacted (branch-free) into a batch that spans several spheres (AVX-512 with in-register
+//      compression where the instruction set has it, scalar otherwise: separations());
 //   2. for the batch: r, rhat, pair noise, the force law, fixed-point conversion and range
 //      checks (vector: batch_forces);
 //   3. the integer sums into the thread's buffers (scalar: batch_sums).
 // The arithmetic of a pair is exactly that of pair_terms() (pair_law.h) and
 // pair_noise() (rng/philox.h) and the sums are integers, so the passes change no
 // bit of the result; tests/force/test_pair_kernel.cpp checks that.
-// The includer includes <cmath> and force/pair_kernel.h before the anonymous namespace.
+// The includer includes <cmath>, force/pair_kernel.h and (for AVX-512) <immintrin.h> before the anonymous
+// namespace.
 
 inline void record_bad_pair(fpk::PairKernelState& ts, uint32_t a, uint32_t b, double r, double f) {
   const uint32_t i = a < b ? a : b, j = a < b ? b : a;
@@ -221,45 +223,110 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const Ba
       }
 }
 
-// N > 0: every pair has exponent N; N = 0: each pair its own. kOneType: a single sphere type, one coefficient.
-template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
-void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::PairKernelState& ts) {
+// Pass 1 for sphere i: the separations to its list neighbours js[0, count) (minimum image as in the rest of the
+// code), compacted onto the batch from its end m; returns the new end. Every candidate is written, the end
+// advances only past those inside their cutoff (no branch); beyond its cutoff a pair contributes nothing.
+// The batch has room for count + 8 more entries (PairKernelScratch::prepare).
+template <bool kOneType>
+inline size_t separations_scalar(const fpk::PairKernelArgs& a, const Batch& b, size_t m, uint32_t i,
+                                 const uint32_t* js, size_t count) {
   const double box = a.box, inv_box = a.inv_box;
-  const int nt = a.ntypes;
-  const fpk::PairCoeff* coeff = a.coeff;
   const double* __restrict x = a.x;
   const double* __restrict y = a.y;
   const double* __restrict z = a.z;
+  const double xi = x[i], yi = y[i], zi = z[i];
+  const int row = a.type[i] * a.ntypes;
+  const double cut2_one = a.coeff[0].r_cut2;
+  for (size_t k = 0; k < count; ++k) {
+    const uint32_t j = js[k];
+    double dx = xi - x[j];
+    double dy = yi - y[j];
+    double dz = zi - z[j];
+    dx -= box * std::floor(dx * inv_box + 0.5);
+    dy -= box * std::floor(dy * inv_box + 0.5);
+    dz -= box * std::floor(dz * inv_box + 0.5);
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const uint32_t c = kOneType ? 0u : static_cast<uint32_t>(row + a.type[j]);
+    b.i[m] = i;
+    b.j[m] = j;
+    if (!kOneType) b.c[m] = c;
+    b.dx[m] = dx;
+    b.dy[m] = dy;
+    b.dz[m] = dz;
+    b.r2[m] = r2;
+    m += r2 < (kOneType ? cut2_one : a.coeff[c].r_cut2);
+  }
+  return m;
+}
+
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+// The same with AVX-512, eight candidates at a time: one gather per coordinate, the same IEEE operations lane
+// by lane (floor is a rounding toward -inf, exact; the maskz form only because GCC 12 warns on the plain one
+// under -Werror), the accepted lanes compressed in registers and stored as
+// whole vectors (compress-to-memory is microcoded and slow on some CPUs); the lanes past the new end are
+// scratch that the next store overwrites.
+template <bool kOneType>
+inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m, uint32_t i, const uint32_t* js,
+                          size_t count) {
+  static_assert(sizeof(fpk::PairCoeff) % sizeof(double) == 0, "the cutoff gather strides by doubles");
+  constexpr int kCoeffStride = sizeof(fpk::PairCoeff) / sizeof(double);
+  const __m512d box = _mm512_set1_pd(a.box), inv_box = _mm512_set1_pd(a.inv_box), half = _mm512_set1_pd(0.5);
+  const __m512d xi = _mm512_set1_pd(a.x[i]), yi = _mm512_set1_pd(a.y[i]), zi = _mm512_set1_pd(a.z[i]);
+  const __m512d cut2_one = _mm512_set1_pd(a.coeff[0].r_cut2);
+  const __m256i vi = _mm256_set1_epi32(static_cast<int>(i));
+  const __m256i row = _mm256_set1_epi32(a.type[i] * a.ntypes);
+  const double* cut2_base = &a.coeff[0].r_cut2;
+  auto nearest = [&](__m512d d) {
+    const __m512d t = _mm512_add_pd(_mm512_mul_pd(d, inv_box), half);
+    return _mm512_sub_pd(d, _mm512_mul_pd(box, _mm512_maskz_roundscale_pd(static_cast<__mmask8>(0xFF), t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)));
+  };
+  for (size_t k = 0; k < count; k += 8) {
+    const __mmask8 live = count - k >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << (count - k)) - 1u);
+    const __m256i j = _mm256_maskz_loadu_epi32(live, js + k);
+    const __m512d zero = _mm512_setzero_pd();
+    const __m512d dx = nearest(_mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, live, j, a.x, 8)));
+    const __m512d dy = nearest(_mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, live, j, a.y, 8)));
+    const __m512d dz = nearest(_mm512_sub_pd(zi, _mm512_mask_i32gather_pd(zero, live, j, a.z, 8)));
+    const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    __mmask8 in;
+    if (kOneType) {
+      in = _mm512_mask_cmp_pd_mask(live, r2, cut2_one, _CMP_LT_OQ);
+    } else {
+      const __m256i tj = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), live, j, a.type, 4);
+      const __m256i c = _mm256_add_epi32(row, tj);
+      const __m256i c_index = _mm256_mullo_epi32(c, _mm256_set1_epi32(kCoeffStride));
+      const __m512d cut2 = _mm512_mask_i32gather_pd(zero, live, c_index, cut2_base, 8);
+      in = _mm512_mask_cmp_pd_mask(live, r2, cut2, _CMP_LT_OQ);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.c + m), _mm256_maskz_compress_epi32(in, c));
+    }
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), vi);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_maskz_compress_epi32(in, j));
+    _mm512_storeu_pd(b.dx + m, _mm512_maskz_compress_pd(in, dx));
+    _mm512_storeu_pd(b.dy + m, _mm512_maskz_compress_pd(in, dy));
+    _mm512_storeu_pd(b.dz + m, _mm512_maskz_compress_pd(in, dz));
+    _mm512_storeu_pd(b.r2 + m, _mm512_maskz_compress_pd(in, r2));
+    m += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(in)));
+  }
+  return m;
+}
+#else
+template <bool kOneType>
+inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m, uint32_t i, const uint32_t* js,
+                          size_t count) {
+  return separations_scalar<kOneType>(a, b, m, i, js, count);
+}
+#endif
+
+// N > 0: every pair has exponent N; N = 0: each pair its own. kOneType: a single sphere type, one coefficient.
+template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
+void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::PairKernelState& ts) {
   const Batch b{ts.bi, ts.bj, ts.bc, ts.dx, ts.dy, ts.dz, ts.r2, ts.qx, ts.qy, ts.qz, ts.qw, ts.qe, ts.bad};
   const size_t flush_at = ts.batch_capacity - ts.max_count;  // room for one more sphere's list
-  const double cut2_one = coeff[0].r_cut2;
   size_t m = 0;
   for (size_t i = lo; i < hi; ++i) {
-    const double xi = x[i], yi = y[i], zi = z[i];
-    const int ti = a.type[i];
     const uint32_t* js = a.nbr + a.offsets[i];
     const size_t count = a.offsets[i + 1] - a.offsets[i];
-    // Separations (minimum image as in the rest of the code), compacted: every candidate is written, the
-    // end advances only past those inside their cutoff. Beyond its cutoff a pair contributes nothing at all.
-    for (size_t k = 0; k < count; ++k) {
-      const uint32_t j = js[k];
-      double dx = xi - x[j];
-      double dy = yi - y[j];
-      double dz = zi - z[j];
-      dx -= box * std::floor(dx * inv_box + 0.5);
-      dy -= box * std::floor(dy * inv_box + 0.5);
-      dz -= box * std::floor(dz * inv_box + 0.5);
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      const uint32_t c = kOneType ? 0u : static_cast<uint32_t>(ti * nt + a.type[j]);
-      b.i[m] = static_cast<uint32_t>(i);
-      b.j[m] = j;
-      if (!kOneType) b.c[m] = c;
-      b.dx[m] = dx;
-      b.dy[m] = dy;
-      b.dz[m] = dz;
-      b.r2[m] = r2;
-      m += r2 < (kOneType ? cut2_one : coeff[c].r_cut2);
-    }
+    m = separations<kOneType>(a, b, m, static_cast<uint32_t>(i), js, count);
     if (m >= flush_at || i + 1 == hi) {
       const BatchCounts counts = batch_forces<N, kNoise, kOneType, kOffsets, kEnergy>(a, b, m);
       batch_sums<N, kNoise, kOneType, kEnergy>(a, b, m, counts, ts);

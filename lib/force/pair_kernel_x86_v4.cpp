@@ -1,6 +1,10 @@
 // The pair kernel compiled for x86-64-v4 (CMake sets -march for this file on x86-64).
 #include <cmath>
 
+#if defined(FPK_KERNEL_X86_V4)
+#include <immintrin.h>
+#endif
+
 #include "force/pair_kernel.h"
 
 #if defined(FPK_KERNEL_X86_V4)

@@ -100,7 +100,8 @@ void Simulation::validate() const {
     require(finite(b.R) && finite(b.P) && finite(b.q) && finite(b.pi), where + "position, momentum or orientation is not finite");
     require(std::fabs(norm(b.q) - 1.0) < 1e-6, where + "orientation quaternion is not normalised");
   }
-  require(sys_.sphere_count() < (1ull << 32), "system: more than 2^32 spheres");
+  // The AVX-512 pair pass gathers by signed 32-bit slot index.
+  require(sys_.sphere_count() < (1ull << 31), "system: more than 2^31 spheres");
 }
 
 double Simulation::bh_diameter_of(int type) const {
