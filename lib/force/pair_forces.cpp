@@ -1,6 +1,8 @@
 #include "force/pair_forces.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace fpk {
@@ -53,6 +55,8 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
     for (size_t i = bounds[t]; i < bounds[t + 1]; ++i)
       longest = std::max<size_t>(longest, offsets[i + 1] - offsets[i]);
     ts.scratch.prepare(ts.k, ts.f.data(), longest);
+    ts.min_r2.assign(static_cast<size_t>(ntypes_) * ntypes_, std::numeric_limits<double>::infinity());
+    ts.k.min_r2 = ts.min_r2.data();
     kernel(args, bounds[t], bounds[t + 1], ts.k);
   });
 
@@ -86,9 +90,16 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   out.fy.resize(n);
   out.fz.resize(n);
   out.virial = out.energy = 0;
+  const int nt = ntypes_;
+  out.min_r2.assign(static_cast<size_t>(nt) * nt, std::numeric_limits<double>::infinity());
   for (const ThreadState& ts : threads_) {
     out.virial += ts.k.virial;
     out.energy += ts.k.energy;
+    for (int a = 0; a < nt; ++a)
+      for (int b = 0; b < nt; ++b) {
+        double& m = out.min_r2[a <= b ? a * nt + b : b * nt + a];
+        m = std::min(m, ts.min_r2[a * nt + b]);
+      }
   }
   pool.run([&](int t) {
     const size_t lo = n * t / nthreads, hi = n * (t + 1) / nthreads;

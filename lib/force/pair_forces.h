@@ -35,6 +35,9 @@ struct PairOutputs {
   std::vector<int64_t> fx, fy, fz;  // fixed-point force on each sphere slot (SphereCoords::id gives the sphere)
   int128 virial = 0;                // sum over pairs of (R_mu - R_nu) . f_ij, fixed point
   int128 energy = 0;                // sum over pairs of phi, fixed point (only if computed)
+  // The smallest r^2 of the pairs inside their cutoff, per unordered type pair: [a * ntypes + b] for a <= b
+  // (+inf where there is none). Exact minima, so the same for any thread count.
+  std::vector<double> min_r2;
 };
 
 class PairForces {
@@ -50,6 +53,7 @@ class PairForces {
  private:
   struct ThreadState {
     std::vector<int64_t> f;  // 3 n, interleaved
+    std::vector<double> min_r2;  // ntypes^2, by ordered type pair
     PairKernelScratch scratch;
     PairKernelState k;
   };

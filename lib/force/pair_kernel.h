@@ -37,6 +37,9 @@ struct PairKernelState {
   int64_t* f = nullptr;  // 3 n, interleaved
   int128 virial = 0, energy = 0;
   int heavy = 0;
+  // The smallest r^2 of the pairs inside their cutoff, per type pair c = type_i * ntypes + type_j (ntypes^2
+  // entries, set to +inf by the caller): what the time-step guard needs, at no extra pass over the list.
+  double* min_r2 = nullptr;
   bool failed = false;
   uint32_t bad_i = 0, bad_j = 0;  // sphere ids of the first bad pair (smaller id first)
   double bad_r = 0.0, bad_f = 0.0;

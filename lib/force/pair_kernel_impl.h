@@ -197,9 +197,18 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const Ba
                 fpk::PairKernelState& ts) {
   int64_t* f = ts.f;
   fpk::int128 virial = 0, energy = 0;
+  double* min_r2 = ts.min_r2;
+  double min_one = min_r2[0];
   for (size_t q = 0; q < m; ++q) {
     const uint32_t i = b.i[q], j = b.j[q];
     const int64_t qx = b.qx[q], qy = b.qy[q], qz = b.qz[q];
+    const double r2 = b.r2[q];
+    if (kOneType) {
+      min_one = r2 < min_one ? r2 : min_one;
+    } else {
+      double& mc = min_r2[b.c[q]];
+      mc = r2 < mc ? r2 : mc;
+    }
     f[3 * i + 0] += qx;
     f[3 * i + 1] += qy;
     f[3 * i + 2] += qz;
@@ -209,6 +218,7 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const Ba
     virial += b.qw[q];
     if (kEnergy) energy += b.qe[q];
   }
+  if (kOneType) min_r2[0] = min_one;
   ts.virial += virial;
   ts.energy += energy;
   ts.heavy += counts.heavy;

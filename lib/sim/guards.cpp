@@ -46,7 +46,52 @@ std::string remedy(const System& s, const Params& p) {
   return r + " or a start without overlaps (start-up relaxation on)";
 }
 
+// Fills the type pair (a, c), a <= c, from its closest r^2 (if any) and picks the largest force and omega.
+void fill_closest(ContactScan& out, int a, int c, double r2, uint32_t i, uint32_t j, const PairForces& forces,
+                  const std::vector<SphereType>& types, double epsilon_scale, double& max_f, double& max_w) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!(r2 < inf)) return;
+  const int nt = out.ntypes;
+  const PairCoeff& pc = forces.coeff(a, c);
+  ContactScan::Closest& cl = out.pair[a * nt + c];
+  cl.r = std::sqrt(r2);
+  cl.i = i;
+  cl.j = j;
+  const double inv_r = 1.0 / cl.r;
+  const double sr_n = pow_int(pc.sigma * inv_r, pc.n);
+  const double eps = pc.epsilon * epsilon_scale;
+  cl.force = pc.n * eps * sr_n * inv_r;            // n eps sigma^n / r^(n+1)
+  const double k = (pc.n + 1) * cl.force * inv_r;  // n (n+1) eps sigma^n / r^(n+2)
+  const double ma = types[a].mass, mc = types[c].mass;
+  cl.omega = std::sqrt(k * (ma + mc) / (ma * mc));
+  const int idx = a * nt + c;
+  // NaN counts as the largest; the first type pair wins a tie (a fixed order).
+  const double f = std::isnan(cl.force) ? inf : cl.force, w = std::isnan(cl.omega) ? inf : cl.omega;
+  if (f > max_f) max_f = f, out.max_force = idx;
+  if (w > max_w) max_w = w, out.max_omega = idx;
+}
+
 }  // namespace
+
+ContactScan contacts_from_minima(const std::vector<double>& min_r2, const PairForces& forces,
+                                 const std::vector<SphereType>& types, double epsilon_scale) {
+  ContactScan out;
+  out.ntypes = static_cast<int>(types.size());
+  out.ids_known = false;
+  const int nt = out.ntypes;
+  out.pair.assign(nt * nt, ContactScan::Closest());
+  if (min_r2.size() != static_cast<size_t>(nt) * nt) return out;
+  double max_f = -1.0, max_w = -1.0;
+  for (int a = 0; a < nt; ++a)
+    for (int c = a; c < nt; ++c)
+      fill_closest(out, a, c, min_r2[a * nt + c], 0, 0, forces, types, epsilon_scale, max_f, max_w);
+  return out;
+}
+
+bool time_step_too_large(const ContactScan& scan, const Params& p) {
+  const ContactScan::Closest* c = scan.stiffest();
+  return c && !(c->omega * p.dt <= kOmegaDtMax);
+}
 
 ContactScan scan_contacts(const SphereCoords& coords, double box, const VerletList& list, const PairForces& forces,
                           const std::vector<SphereType>& types, ThreadPool& pool, double epsilon_scale) {
@@ -102,24 +147,7 @@ ContactScan scan_contacts(const SphereCoords& coords, double box, const VerletLi
         const Best& e = best[t][a * nt + c];
         if (e.r2 < m.r2 || (e.r2 == m.r2 && e.r2 < inf && before(e.i, e.j, m.i, m.j))) m = e;
       }
-      if (!(m.r2 < inf)) continue;
-      const PairCoeff& pc = forces.coeff(a, c);
-      ContactScan::Closest& cl = out.pair[a * nt + c];
-      cl.r = std::sqrt(m.r2);
-      cl.i = m.i;
-      cl.j = m.j;
-      const double inv_r = 1.0 / cl.r;
-      const double sr_n = pow_int(pc.sigma * inv_r, pc.n);
-      const double eps = pc.epsilon * epsilon_scale;
-      cl.force = pc.n * eps * sr_n * inv_r;                 // n eps sigma^n / r^(n+1)
-      const double k = (pc.n + 1) * cl.force * inv_r;       // n (n+1) eps sigma^n / r^(n+2)
-      const double ma = types[a].mass, mc = types[c].mass;
-      cl.omega = std::sqrt(k * (ma + mc) / (ma * mc));
-      const int idx = a * nt + c;
-      // NaN counts as the largest; the first type pair wins a tie (a fixed order).
-      const double f = std::isnan(cl.force) ? inf : cl.force, w = std::isnan(cl.omega) ? inf : cl.omega;
-      if (f > max_f) max_f = f, out.max_force = idx;
-      if (w > max_w) max_w = w, out.max_omega = idx;
+      fill_closest(out, a, c, m.r2, m.i, m.j, forces, types, epsilon_scale, max_f, max_w);
     }
   return out;
 }
@@ -210,7 +238,7 @@ void guard_periodic(const System& s, const Params& p, const ContactScan& scan, c
     }
   }
   const ContactScan::Closest* c = scan.stiffest();
-  if (c && !(c->omega * p.dt <= kOmegaDtMax)) {
+  if (time_step_too_large(scan, p)) {
     // c->i, c->j are sphere ids; the coordinate arrays are by slot.
     auto slot_of = [&](uint32_t id) {
       size_t k = 0;

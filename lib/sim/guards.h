@@ -61,7 +61,8 @@ struct ContactScan {
   };
   int ntypes = 0;
   std::vector<Closest> pair;  // ntypes x ntypes, symmetric; only [a][b] with a <= b filled
-  size_t pairs_inside = 0;
+  size_t pairs_inside = 0;    // only from scan_contacts
+  bool ids_known = true;      // false from contacts_from_minima: Closest::i, j are not known
   // The type pairs with the largest force and the largest omega (index into pair), -1 if none.
   int max_force = -1, max_omega = -1;
 
@@ -73,6 +74,13 @@ struct ContactScan {
 // ties go to the smallest (i, j)). epsilon_scale multiplies every epsilon (the start-up relaxation's ramp).
 ContactScan scan_contacts(const SphereCoords& coords, double box, const VerletList& list, const PairForces& forces,
                           const std::vector<SphereType>& types, ThreadPool& pool, double epsilon_scale = 1.0);
+
+// The same closest distances, force and omega from the per-type-pair minima of r^2 that the pair loop keeps
+// (PairOutputs::min_r2): no pass over the list, but no sphere ids either (ids_known false).
+ContactScan contacts_from_minima(const std::vector<double>& min_r2, const PairForces& forces,
+                                 const std::vector<SphereType>& types, double epsilon_scale = 1.0);
+// True if the stiffest contact of scan is beyond the time-step guard's limit for p.dt.
+bool time_step_too_large(const ContactScan& scan, const Params& p);
 
 // The time step recommended for a scene: the hardest pair of sphere types in use at its contact length
 // l_ab = sigma_ab (eps_ab / kT)^(1/n_ab) (where phi = kT, met in every collision), with the reduced mass

@@ -337,10 +337,16 @@ ContactScan Simulation::contact_scan() const {
   return scan_contacts(coords(), sys_.box, list_, forces_, sys_.types, *pool_);
 }
 
+ContactScan Simulation::contacts_at_last_forces() const {
+  return contacts_from_minima(out_.min_r2, forces_, sys_.types);
+}
+
 double Simulation::recommended_dt() const { return fpk::recommended_dt(sys_, par_); }
 
 void Simulation::check_guards() {
-  const ContactScan scan = contact_scan();
+  // The pair loop's minima are enough to judge; only a failing check walks the list to name the spheres.
+  ContactScan scan = contacts_at_last_forces();
+  if (out_.min_r2.empty() || time_step_too_large(scan, par_)) scan = contact_scan();
   const Observables o = observables();
   const int nb = static_cast<int>(sys_.bodies.size());
   int rot_dof = 0;

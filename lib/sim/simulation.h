@@ -73,6 +73,9 @@ class Simulation {
 
   // The closest pair of each type pair in the current neighbour list (what the time-step guard uses).
   ContactScan contact_scan() const;
+  // The same distances, forces and omegas from the minima the pair loop kept at the last force evaluation
+  // (no pass over the list; no sphere ids).
+  ContactScan contacts_at_last_forces() const;
   // fpk::recommended_dt for this simulation's system and parameters.
   double recommended_dt() const;
 

@@ -4,7 +4,9 @@
 // noise, body offsets and energy, and with pairs that leave the fixed-point range.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "force/fixed_point.h"
@@ -72,7 +74,12 @@ struct Result {
   int heavy = 0;
   bool failed = false;
   uint32_t bad_i = 0, bad_j = 0;
+  std::vector<double> min_r2;  // by unordered type pair [a * ntypes + b], a <= b
 };
+
+std::vector<double> no_minima(int ntypes) {
+  return std::vector<double>(static_cast<size_t>(ntypes) * ntypes, std::numeric_limits<double>::infinity());
+}
 
 constexpr uint64_t kSeed = 0x1234567890ull, kStep = 4242;
 constexpr double kKappa = 4.5, kAmplitude = 42.0;
@@ -81,6 +88,7 @@ constexpr double kKappa = 4.5, kAmplitude = 42.0;
 Result reference(const Scene& s, const FixedPointScale& sc, bool noise, bool energy) {
   Result r;
   r.f.assign(3 * s.n, 0);
+  r.min_r2 = no_minima(s.ntypes);
   const double amp = noise ? kAmplitude : 0.0;
   for (size_t i = 0; i < s.n; ++i)
     for (uint32_t k = s.list.offsets()[i]; k < s.list.offsets()[i + 1]; ++k) {
@@ -90,6 +98,8 @@ Result reference(const Scene& s, const FixedPointScale& sc, bool noise, bool ene
       for (double& v : d) v -= s.box * std::floor(v * (1.0 / s.box) + 0.5);
       const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       if (!(r2 < c.r_cut2)) continue;
+      const int ta = std::min(s.type[i], s.type[j]), tb = std::max(s.type[i], s.type[j]);
+      r.min_r2[ta * s.ntypes + tb] = std::min(r.min_r2[ta * s.ntypes + tb], r2);
       const double rr = std::sqrt(r2), inv_r = 1.0 / rr;
       const double ex = d[0] * inv_r, ey = d[1] * inv_r, ez = d[2] * inv_r;
       const double rv = ex * (s.vx[i] - s.vx[j]) + ey * (s.vy[i] - s.vy[j]) + ez * (s.vz[i] - s.vz[j]);
@@ -139,6 +149,7 @@ Result run_kernel(PairRangeKernel kernel, const Scene& s, const FixedPointScale&
                   int parts) {
   Result r;
   r.f.assign(3 * s.n, 0);
+  r.min_r2 = no_minima(s.ntypes);
   const PairKernelArgs args{s.x.data(), s.y.data(), s.z.data(), offsets ? s.ox.data() : nullptr,
                             offsets ? s.oy.data() : nullptr, offsets ? s.oz.data() : nullptr, s.vx.data(),
                             s.vy.data(), s.vz.data(), s.type.data(), s.id.data(), s.list.offsets().data(),
@@ -154,7 +165,14 @@ Result run_kernel(PairRangeKernel kernel, const Scene& s, const FixedPointScale&
     PairKernelScratch scratch;
     PairKernelState k;
     scratch.prepare(k, f.data(), longest);
+    std::vector<double> min_r2 = no_minima(s.ntypes);  // by ordered type pair
+    k.min_r2 = min_r2.data();
     kernel(args, bounds[t], bounds[t + 1], k);
+    for (int a = 0; a < s.ntypes; ++a)
+      for (int b = 0; b < s.ntypes; ++b) {
+        double& m = r.min_r2[std::min(a, b) * s.ntypes + std::max(a, b)];
+        m = std::min(m, min_r2[a * s.ntypes + b]);
+      }
     for (size_t a = 0; a < f.size(); ++a) r.f[a] += f[a];
     r.virial += k.virial;
     r.energy += k.energy;
@@ -175,6 +193,7 @@ void expect_same(const Result& a, const Result& b, const std::string& what) {
   EXPECT_TRUE(a.energy == b.energy) << what;
   EXPECT_EQ(a.heavy, b.heavy) << what;
   EXPECT_EQ(a.failed, b.failed) << what;
+  EXPECT_EQ(a.min_r2, b.min_r2) << what;
   if (a.failed && b.failed) {
     EXPECT_EQ(a.bad_i, b.bad_i) << what;
     EXPECT_EQ(a.bad_j, b.bad_j) << what;
@@ -195,6 +214,7 @@ TEST(PairKernel, EveryInstructionSetMatchesThePlainLoopBitwise) {
           for (bool energy : {false, true}) {
             const Result ref = reference(s, sc, noise, energy);
             ASSERT_GT(s.list.pair_count(), 1000u);
+            ASSERT_LT(ref.min_r2[0], std::numeric_limits<double>::infinity());
             for (const char* isa : isas)
               for (int n_arg : {uniform_n, 0}) {  // the n = 12 instance and the general one
                 const PairRangeKernel k = pair_kernel_for_isa(isa, n_arg, noise, ntypes == 1, offsets, energy);

@@ -65,6 +65,38 @@ TEST(Guards, ContactScanFindsTheClosestPairForAnyThreadCount) {
   EXPECT_NEAR(sa.largest_force()->force, 12.0 / std::pow(1.2, 13), 1e-12);
 }
 
+// The periodic guard judges from the pair loop's per-type-pair minima of r^2 and scans the list only to name
+// the spheres: both must give the same closest distances, forces and omegas.
+TEST(Guards, PairLoopMinimaGiveTheListScansContacts) {
+  const char* mixture = R"(
+n = 12
+sphere_type = a 1 1 1
+sphere_type = b 1.4 1 2
+body = sphere a 40
+body = sphere b 24
+lattice_spacing = 1.5
+ensemble = nvt
+seed = 8
+)";
+  Scene sc = parse_scene(mixture, "m");
+  sc.params.threads = 2;
+  Simulation sim(sc.system, sc.params);
+  sim.run(200);
+  const ContactScan full = sim.contact_scan(), quick = sim.contacts_at_last_forces();
+  EXPECT_FALSE(quick.ids_known);
+  ASSERT_EQ(quick.pair.size(), 4u);
+  int filled = 0;
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(quick.pair[k].r, full.pair[k].r) << k;
+    EXPECT_EQ(quick.pair[k].force, full.pair[k].force) << k;
+    EXPECT_EQ(quick.pair[k].omega, full.pair[k].omega) << k;
+    filled += full.pair[k].r > 0.0;
+  }
+  EXPECT_EQ(filled, 3);  // a-a, a-b, b-b
+  EXPECT_EQ(quick.max_omega, full.max_omega);
+  EXPECT_EQ(quick.max_force, full.max_force);
+}
+
 TEST(Guards, NonFiniteStateStopsWithTheQuantityAndStep) {
   Scene sc = parse_scene(kSpheres, "s");
   System s = sc.system;
