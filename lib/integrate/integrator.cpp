@@ -16,27 +16,38 @@ void barostat_kick(System& s, const Params& p, double pressure, double h) {  // 
   s.eta += h * s.volume() * (pressure - p.pressure) / (p.tau_p * p.tau_p * n * p.kT);
 }
 
-double wrap(double x, double box) { return x - box * std::floor(x / box); }
+// x - box floor(x / box). Most positions stay inside the box over a step: for 0 < x < box (1 - 2^-40) the
+// quotient is below 1, floor gives 0 and the result is x itself, so the division is skipped with the same bits.
+struct Wrap {
+  double box, inside;
+  explicit Wrap(double b) : box(b), inside(b * (1.0 - 0x1p-40)) {}
+  double operator()(double x) const { return x > 0.0 && x < inside ? x : x - box * std::floor(x / box); }
+};
 
-// The barostat flow over h with eta fixed, solved exactly: dR/dt = P/M + eta R, dP/dt = -eta P gives
-// R <- e^(x) R + h sinh(x)/x P/M and P <- e^(-x) P with x = eta h; the box side grows by e^(x).
 // The barostat flow over h with eta fixed, solved exactly: dR/dt = P/M + eta R, dP/dt = -eta P gives
 // R <- e^(x) R + h sinh(x)/x P/M and P <- e^(-x) P with x = eta h; the box side grows by e^(x).
 struct Drift {
   double grow, shrink, flow, box;
-  Drift(const System& s, double h) {
-    const double x = s.eta * h;
-    grow = det_exp(x);
-    shrink = det_exp(-x);
-    flow = h * shrink * det_expm1_over_x(2.0 * x);  // h sinh(x) / x
-    box = s.box * grow;
-  }
+  Wrap wrap;
+  Drift(const System& s, double h)
+      : grow(det_exp(s.eta * h)),
+        shrink(det_exp(-(s.eta * h))),
+        flow(h * shrink * det_expm1_over_x(2.0 * (s.eta * h))),  // h sinh(x) / x
+        box(s.box * grow),
+        wrap(box) {}
   void apply(Body& b, double inv_m) const {
     const Vec3 r = grow * b.R + (flow * inv_m) * b.P;
     b.P = shrink * b.P;
-    b.R = Vec3(wrap(r.x, box), wrap(r.y, box), wrap(r.z, box));
+    b.R = Vec3(wrap(r.x), wrap(r.y), wrap(r.z));
   }
 };
+
+// 1 / M per template, computed once per pass (the same bits as dividing for every body).
+std::vector<double> inverse_masses(const System& s) {
+  std::vector<double> inv(s.templates.size());
+  for (size_t k = 0; k < inv.size(); ++k) inv[k] = 1.0 / s.templates[k].mass;
+  return inv;
+}
 
 // pi += 2 h S(q) (0, tau_body): a kick of the body angular momentum by h tau.
 void kick_angular_no_squish(Body& b, const Vec3& torque, double h) {
@@ -48,6 +59,7 @@ void kick_angular_no_squish(Body& b, const Vec3& torque, double h) {
 // (in the scheme's order) before the next body: the same numbers as one loop per update, one sweep of memory.
 void kick_rotate_drift(System& s, const BodyLoads& loads, double half, double h, ThreadPool* pool) {
   const Drift d(s, h);
+  const std::vector<double> inv_mass = inverse_masses(s);
   parallel_ranges(pool, s.bodies.size(), [&](size_t lo, size_t hi) {
     for (size_t i = lo; i < hi; ++i) {
       Body& b = s.bodies[i];
@@ -57,7 +69,7 @@ void kick_rotate_drift(System& s, const BodyLoads& loads, double half, double h,
         kick_angular_no_squish(b, loads.torque[i], half);
         no_squish_free_rotor(b.q, b.pi, t.inertia, h);
       }
-      d.apply(b, 1.0 / t.mass);
+      d.apply(b, inv_mass[b.templ]);
     }
   });
   s.box = d.box;
@@ -96,13 +108,17 @@ void kick_linear(System& s, const BodyLoads& loads, double h, ThreadPool* pool) 
 }
 
 double verlet_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
-                   ThreadPool* pool) {
+                   ThreadPool* pool, KineticCache* cache) {
   const double h = p.dt, half = 0.5 * p.dt;
-  barostat_kick(s, p, instantaneous_pressure(s, loads.virial, pool), half);
+  if (p.constant_pressure) {
+    const double k = cache && cache->step == s.step ? cache->kinetic_x2 : translational_kinetic_x2(s, pool);
+    barostat_kick(s, p, (k + loads.virial) / (3.0 * s.volume()), half);
+  }
   kick_rotate_drift(s, loads, half, h, pool);
   ++s.step;
   compute_loads(s, loads);
   const double kinetic_x2 = kick_and_sum_kinetic(s, loads, half, pool);
+  if (cache) *cache = KineticCache{s.step, kinetic_x2};
   const double pressure = (kinetic_x2 + loads.virial) / (3.0 * s.volume());
   barostat_kick(s, p, pressure, half);
   return pressure;
@@ -130,8 +146,9 @@ double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFu
     b.pi = conjugate_momentum(b.q, rotation(b.q).transposed() * j_half);
   }
   const Drift d(s, h);
+  const std::vector<double> inv_mass = inverse_masses(s);
   parallel_ranges(pool, s.bodies.size(), [&](size_t lo, size_t hi) {
-    for (size_t i = lo; i < hi; ++i) d.apply(s.bodies[i], 1.0 / s.templates[s.bodies[i].templ].mass);
+    for (size_t i = lo; i < hi; ++i) d.apply(s.bodies[i], inv_mass[s.bodies[i].templ]);
   });
   s.box = d.box;
   ++s.step;
@@ -149,9 +166,10 @@ double instantaneous_pressure(const System& s, double virial, ThreadPool* pool) 
   return (translational_kinetic_x2(s, pool) + virial) / (3.0 * s.volume());
 }
 
-double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads, ThreadPool* pool) {
+double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads, ThreadPool* pool,
+               KineticCache* cache) {
   return p.integrator == Integrator::FinchamLeapfrog ? leapfrog_step(s, p, loads, compute_loads, pool)
-                                                     : verlet_step(s, p, loads, compute_loads, pool);
+                                                     : verlet_step(s, p, loads, compute_loads, pool, cache);
 }
 
 }  // namespace fpk

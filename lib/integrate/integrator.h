@@ -39,6 +39,13 @@ struct BodyLoads {
 
 using LoadsFunction = std::function<void(const System&, BodyLoads&)>;
 
+// sum P^2 / M as a velocity Verlet step left it (the closing half kicks compute it): the next step's opening
+// barostat kick needs the same sum of the same momenta, valid while the state is at `step`.
+struct KineticCache {
+  uint64_t step = ~uint64_t{0};
+  double kinetic_x2 = 0.0;
+};
+
 // sum P^2 / M, summed in body order (the terms may be computed by the pool's threads)
 double translational_kinetic_x2(const System& s, ThreadPool* pool = nullptr);
 double instantaneous_pressure(const System& s, double virial, ThreadPool* pool = nullptr);
@@ -48,7 +55,9 @@ double instantaneous_pressure(const System& s, double virial, ThreadPool* pool =
 // they are recomputed at the start. Returns the pressure p(t) the barostat used last.
 // The per-body updates run on the pool's threads (over fixed body ranges); sums keep body order, so the
 // result does not depend on the thread count.
+// cache (optional) carries sum P^2 / M from one velocity Verlet step to the next; pass the same one to every
+// step of a run, and only to steps of one run.
 double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
-               ThreadPool* pool = nullptr);
+               ThreadPool* pool = nullptr, KineticCache* cache = nullptr);
 
 }  // namespace fpk

@@ -158,6 +158,8 @@ void Simulation::configure() {
     }
   }
   body_first_.push_back(static_cast<uint32_t>(sphere_body_.size()));
+  inv_mass_.resize(sys_.templates.size());
+  for (size_t k = 0; k < inv_mass_.size(); ++k) inv_mass_[k] = 1.0 / sys_.templates[k].mass;
   const size_t n = sphere_body_.size();
   slot_id_.resize(n);
   slot_of_.resize(n);
@@ -187,7 +189,7 @@ void Simulation::update_spheres(const System& s) {
     parallel_ranges(pool_.get(), x_.size(), [&](size_t lo, size_t hi) {
       for (size_t j = lo; j < hi; ++j) {
         const Body& b = s.bodies[sphere_body_[j]];
-        const double inv_m = 1.0 / s.templates[b.templ].mass;
+        const double inv_m = inv_mass_[b.templ];
         x_[j] = b.R.x; y_[j] = b.R.y; z_[j] = b.R.z;
         vx_[j] = inv_m * b.P.x; vy_[j] = inv_m * b.P.y; vz_[j] = inv_m * b.P.z;
       }
@@ -280,27 +282,38 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
   loads.force.resize(nb);
   loads.torque.resize(nb);
   const double to_force = scale_.fixed_to_force;
-  pool_->run([&](int t) {
-    const size_t lo = nb * t / pool_->size(), hi = nb * (t + 1) / pool_->size();
-    for (size_t i = lo; i < hi; ++i) {
-      int128 sx = 0, sy = 0, sz = 0;
-      Vec3 torque;  // zero for a body that does not rotate (its spheres sit at its centre)
-      const bool rotates = s.templates[s.bodies[i].templ].rotates();
-      for (uint32_t id = body_first_[i]; id < body_first_[i + 1]; ++id) {
-        const uint32_t j = slot_of_[id];
-        sx += out_.fx[j];
-        sy += out_.fy[j];
-        sz += out_.fz[j];
-        if (!rotates) continue;
-        const Vec3 f(static_cast<double>(out_.fx[j]) * to_force, static_cast<double>(out_.fy[j]) * to_force,
-                     static_cast<double>(out_.fz[j]) * to_force);
-        torque += cross(Vec3(ox_[j], oy_[j], oz_[j]), f);
+  if (point_bodies_) {  // body i is sphere i, at its centre: the force is its sphere's, the torque zero
+    parallel_ranges(pool_.get(), nb, [&](size_t lo, size_t hi) {
+      for (size_t i = lo; i < hi; ++i) {
+        const uint32_t j = slot_of_[i];
+        loads.force[i] = Vec3(static_cast<double>(out_.fx[j]) * to_force, static_cast<double>(out_.fy[j]) * to_force,
+                              static_cast<double>(out_.fz[j]) * to_force);
+        loads.torque[i] = Vec3();
       }
-      loads.force[i] = Vec3(static_cast<double>(sx) * to_force, static_cast<double>(sy) * to_force,
-                            static_cast<double>(sz) * to_force);
-      loads.torque[i] = torque;
-    }
-  });
+    });
+  } else {
+    pool_->run([&](int t) {
+      const size_t lo = nb * t / pool_->size(), hi = nb * (t + 1) / pool_->size();
+      for (size_t i = lo; i < hi; ++i) {
+        int128 sx = 0, sy = 0, sz = 0;
+        Vec3 torque;  // zero for a body that does not rotate (its spheres sit at its centre)
+        const bool rotates = s.templates[s.bodies[i].templ].rotates();
+        for (uint32_t id = body_first_[i]; id < body_first_[i + 1]; ++id) {
+          const uint32_t j = slot_of_[id];
+          sx += out_.fx[j];
+          sy += out_.fy[j];
+          sz += out_.fz[j];
+          if (!rotates) continue;
+          const Vec3 f(static_cast<double>(out_.fx[j]) * to_force, static_cast<double>(out_.fy[j]) * to_force,
+                       static_cast<double>(out_.fz[j]) * to_force);
+          torque += cross(Vec3(ox_[j], oy_[j], oz_[j]), f);
+        }
+        loads.force[i] = Vec3(static_cast<double>(sx) * to_force, static_cast<double>(sy) * to_force,
+                              static_cast<double>(sz) * to_force);
+        loads.torque[i] = torque;
+      }
+    });
+  }
   times_.loads += seconds_since(t0);
   loads.virial = static_cast<double>(out_.virial) * scale_.fixed_to_energy;
   loads.energy = par_.compute_energy ? static_cast<double>(out_.energy) * scale_.fixed_to_energy
@@ -310,7 +323,8 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
 void Simulation::step() {
   if (sys_.step == 0 && (!relax_.examined || relax_pending_)) relax_start();
   const auto t0 = std::chrono::steady_clock::now();
-  last_pressure_ = advance(sys_, par_, loads_, [this](const System& s, BodyLoads& l) { compute_loads(s, l); }, pool_.get());
+  last_pressure_ = advance(sys_, par_, loads_, [this](const System& s, BodyLoads& l) { compute_loads(s, l); },
+                           pool_.get(), &kinetic_cache_);
   if (par_.guards && sys_.step % kGuardEvery == 0 && sys_.step > kGuardSettleSteps) {
     const auto tg = std::chrono::steady_clock::now();
     check_guards();

@@ -126,12 +126,14 @@ class Simulation {
   double last_pressure_ = 0.0;
   RelaxationReport relax_;
   PhaseTimes times_;
+  KineticCache kinetic_cache_;
   bool relax_pending_ = false;  // the start overlaps: loads are computed after the relaxation
 
   // Sphere ids run in body order (body_first_); the id keys the pair noise and names spheres in messages.
   // The per-sphere arrays below are indexed by slot, kept in cell order (rebuild_neighbours()) so that
   // neighbours are near each other in memory: slot_id_[slot] is the id, slot_of_[id] the slot.
   std::vector<uint32_t> body_first_;
+  std::vector<double> inv_mass_;  // 1 / M per template
   std::vector<uint32_t> slot_id_, slot_of_;
   std::vector<int32_t> sphere_body_, sphere_type_;
   std::vector<double> x_, y_, z_, ox_, oy_, oz_, vx_, vy_, vz_;
