@@ -1,6 +1,7 @@
 #include "neighbor/distance_kernels.h"
 
 #include <cmath>
+#include <vector>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
 #define FPK_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
@@ -9,6 +10,10 @@
 #endif
 
 namespace fpk {
+
+#if defined(FPK_KERNEL_X86_V4)
+size_t scan_run_x86_v4(const RunScan& r, size_t lo, size_t count, uint32_t* out);  // scan_run_x86_v4.cpp
+#endif
 
 namespace {
 // d - round(d) for |d| < 1.5 by selects: vectorises without a rounding instruction.
@@ -54,6 +59,47 @@ void run_distances(const double* __restrict fx, const double* __restrict fy, con
     const double dx = nearest_image(sxi - fx[k]), dy = nearest_image(syi - fy[k]), dz = nearest_image(szi - fz[k]);
     r2[k] = (dx * dx + dy * dy + dz * dz) * box2;
   }
+}
+
+namespace {
+
+size_t scan_run_generic(const RunScan& r, size_t lo, size_t count, uint32_t* out) {
+  thread_local std::vector<double> scratch;
+  if (scratch.size() < count) scratch.resize(2 * count);
+  double* r2 = scratch.data();
+  run_distances(r.fx + lo, r.fy + lo, r.fz + lo, count, r.sxi, r.syi, r.szi, r.box2, r2);
+  size_t m = 0;
+  const int32_t* body = r.body + lo;
+  if (!r.type) {
+    const double c2 = r.cut2[0];
+    for (size_t k = 0; k < count; ++k) {
+      out[m] = static_cast<uint32_t>(lo + k);
+      m += (body[k] != r.body_i) & (r2[k] < c2);
+    }
+  } else {
+    const int32_t* type = r.type + lo;
+    for (size_t k = 0; k < count; ++k) {
+      out[m] = static_cast<uint32_t>(lo + k);
+      m += (body[k] != r.body_i) & (r2[k] < r.cut2[type[k]]);
+    }
+  }
+  return m;
+}
+
+using ScanRunFn = size_t (*)(const RunScan&, size_t, size_t, uint32_t*);
+
+ScanRunFn pick_scan_run() {
+#if defined(FPK_KERNEL_X86_V4)
+  if (__builtin_cpu_supports("x86-64-v4")) return scan_run_x86_v4;
+#endif
+  return scan_run_generic;
+}
+
+}  // namespace
+
+size_t scan_run(const RunScan& r, size_t lo, size_t count, uint32_t* out) {
+  static const ScanRunFn fn = pick_scan_run();
+  return fn(r, lo, count, out);
 }
 
 FPK_CLONES

@@ -137,10 +137,11 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   const double* fz = frac_z_.data();
   const double box2 = box * box;
   const bool one_type = ntypes_ == 1;
-  auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used, std::vector<double>& d2) {
+  auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used) {
     const int32_t bi = s.body[i];
     const double sxi = fx[i], syi = fy[i], szi = fz[i];
     const double* cut2 = &list_cut2_[s.type[i] * ntypes_];
+    const RunScan run{fx, fy, fz, s.body, one_type ? nullptr : s.type, cut2, sxi, syi, szi, box2, bi};
     auto scan = [&](const uint32_t* js, size_t count) {
       if (out.size() < used + count) out.resize(2 * (used + count));
       uint32_t* o = out.data() + used;
@@ -154,30 +155,11 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       used += m;
     };
     // Slots [lo, hi), all > i, in cell order.
-    auto scan_run = [&](size_t lo, size_t hi) {
+    auto scan_slots = [&](size_t lo, size_t hi) {
       if (hi <= lo) return;
       const size_t count = hi - lo;
-      if (out.size() < used + count) out.resize(2 * (used + count));
-      if (d2.size() < count) d2.resize(2 * count);
-      double* r2 = d2.data();
-      run_distances(fx + lo, fy + lo, fz + lo, count, sxi, syi, szi, box2, r2);
-      uint32_t* o = out.data() + used;
-      size_t m = 0;
-      const int32_t* body = s.body + lo;
-      if (one_type) {
-        const double c2 = cut2[0];
-        for (size_t k = 0; k < count; ++k) {
-          o[m] = static_cast<uint32_t>(lo + k);
-          m += (body[k] != bi) & (r2[k] < c2);
-        }
-      } else {
-        const int32_t* type = s.type + lo;
-        for (size_t k = 0; k < count; ++k) {
-          o[m] = static_cast<uint32_t>(lo + k);
-          m += (body[k] != bi) & (r2[k] < cut2[type[k]]);
-        }
-      }
-      used += m;
+      if (out.size() < used + count + 8) out.resize(2 * (used + count) + 8);
+      used += scan_run(run, lo, count, out.data() + used);
     };
     if (cells == 0) {
       std::vector<uint32_t> all(n - i - 1);
@@ -196,13 +178,13 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
         if (cell_ordered && cz > 0 && cz + 1 < cells) {
           // the three cells cz-1 .. cz+1 of this column are one run of slots; only j > i count
           const size_t lo = std::max<size_t>(grid_.head[column + cz - 1], i + 1);
-          scan_run(lo, grid_.head[column + cz + 2]);
+          scan_slots(lo, grid_.head[column + cz + 2]);
           continue;
         }
         for (int oz = -1; oz <= 1; ++oz) {
           const size_t c = column + (cz + oz + cells) % cells;
           if (cell_ordered)
-            scan_run(std::max<size_t>(grid_.head[c], i + 1), grid_.head[c + 1]);
+            scan_slots(std::max<size_t>(grid_.head[c], i + 1), grid_.head[c + 1]);
           else
             scan(grid_.sorted.data() + grid_.head[c], grid_.head[c + 1] - grid_.head[c]);
         }
@@ -213,16 +195,14 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   // so the list is the same for any thread count.
   const int parts = pool ? pool->size() : 1;
   part_neighbours_.resize(parts);
-  part_scratch_.resize(parts);
   part_used_.assign(parts, 0);
   offsets_.assign(n + 1, 0);
   auto build_part = [&](int t) {
     std::vector<uint32_t>& piece = part_neighbours_[t];  // keeps its size from the previous build
-    std::vector<double>& d2 = part_scratch_[t];
     size_t used = 0;
     const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
     for (size_t i = lo; i < hi; ++i) {
-      collect(i, piece, used, d2);
+      collect(i, piece, used);
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global below
     }
     part_used_[t] = used;

@@ -74,7 +74,6 @@ class VerletList {
   std::vector<uint32_t> offsets_, neighbours_;
   std::vector<std::vector<uint32_t>> part_neighbours_;  // per-thread pieces of a parallel build
   std::vector<size_t> part_used_;
-  std::vector<std::vector<double>> part_scratch_;
   CellGrid grid_;
   std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;

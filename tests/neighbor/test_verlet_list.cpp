@@ -65,6 +65,41 @@ TEST(VerletList, CellListFindsExactlyTheBruteForcePairs) {
   }
 }
 
+// The simulation keeps its slots in cell order, so the build scans contiguous runs of slots (scan_run, with
+// AVX-512 where the CPU has it): one and two sphere types, against brute force.
+TEST(VerletList, CellOrderedRunsFindExactlyTheBruteForcePairs) {
+  for (int ntypes : {1, 2}) {
+    const std::vector<double> cut = ntypes == 1 ? std::vector<double>{1.5} : std::vector<double>{1.0, 1.5, 1.5, 1.3};
+    const double box = 11.0;
+    Cloud c = random_cloud(900, box, 23);
+    if (ntypes == 1) std::fill(c.type.begin(), c.type.end(), 0);
+    VerletList list;
+    list.configure(cut, ntypes, 0.3);
+    std::vector<uint32_t> order;
+    list.spatial_order(c.coords(), box, order);
+    Cloud sorted;
+    for (uint32_t k : order) {
+      sorted.x.push_back(c.x[k]);
+      sorted.y.push_back(c.y[k]);
+      sorted.z.push_back(c.z[k]);
+      sorted.body.push_back(c.body[k]);
+      sorted.type.push_back(c.type[k]);
+    }
+    list.build(sorted.coords(), box);
+    std::set<std::pair<uint32_t, uint32_t>> got;
+    for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
+      for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+        const uint32_t j = list.neighbours()[k];
+        EXPECT_GT(j, i);
+        got.insert({static_cast<uint32_t>(i), j});
+      }
+    const std::vector<double> cut4 = ntypes == 1 ? std::vector<double>{1.5, 1.5, 1.5, 1.5} : cut;
+    EXPECT_EQ(got.size(), list.pair_count()) << "a pair is listed twice, types " << ntypes;
+    EXPECT_GT(got.size(), 1000u);
+    EXPECT_EQ(got, brute_force(sorted, box, cut4, 0.3)) << "types " << ntypes;
+  }
+}
+
 // A 6:1 size ratio: the list is built with size classes (a grid for the small pairs, a wide stencil from the
 // rare big spheres' side). With the slots sorted by cell first, as the simulation does, and without.
 TEST(VerletList, SizeClassesFindExactlyTheBruteForcePairs) {

@@ -1,5 +1,5 @@
 // Google Benchmark kernels on the 4000-sphere fluid of scenes/spheres4000.scene (p* = 1, xi ~ 0.21):
-//   BM_VerletListBuild  one Verlet-list build (fpk::VerletList::build, no thread pool)
+//   BM_VerletListBuild  one Verlet-list build of spheres in cell order (fpk::VerletList::build, no thread pool)
 //   BM_PairForces       the pair loop of a step, timed by Simulation::phase_times().pair
 //   BM_Step             one whole Simulation::step
 // items/s is sphere-steps/s (for the list build: spheres listed per second). The pair loop is timed through
@@ -62,13 +62,25 @@ FreeSphereCoords coords_of(const fpk::System& s) {
 
 void BM_VerletListBuild(benchmark::State& state) {
   fpk::Simulation& sim = fluid();
-  const FreeSphereCoords c = coords_of(sim.system());
+  FreeSphereCoords c = coords_of(sim.system());
   const int ntypes = static_cast<int>(sim.system().types.size());
   std::vector<double> cut;
   for (int a = 0; a < ntypes; ++a)
     for (int b = 0; b < ntypes; ++b) cut.push_back(sim.cutoff(a, b));
   fpk::VerletList list;
   list.configure(cut, ntypes, sim.params().skin);
+  // In cell order, as the simulation keeps its spheres at every rebuild.
+  std::vector<uint32_t> order;
+  list.spatial_order(c.view(), sim.system().box, order);
+  FreeSphereCoords sorted;
+  for (uint32_t k : order) {
+    sorted.x.push_back(c.x[k]);
+    sorted.y.push_back(c.y[k]);
+    sorted.z.push_back(c.z[k]);
+    sorted.body.push_back(c.body[k]);
+    sorted.type.push_back(c.type[k]);
+  }
+  c = sorted;
   for (auto _ : state) {
     list.build(c.view(), sim.system().box);
     benchmark::DoNotOptimize(list.pair_count());
