@@ -13,7 +13,11 @@ add_executable(fillerpack_cli
   cli/text_output.cpp
   cli/run_outputs.cpp
   cli/report.cpp
-  cli/resume.cpp)
+  cli/resume.cpp
+  cli/live_order.cpp
+  cli/cmd_sweep.cpp
+  cli/sweep_param.cpp
+  cli/sweep_table.cpp)
 set_target_properties(fillerpack_cli PROPERTIES OUTPUT_NAME fillerpack)
 target_link_libraries(fillerpack_cli PRIVATE fillerpack_core)
 

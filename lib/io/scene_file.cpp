@@ -12,7 +12,9 @@
 
 #include "io/error.h"
 #include "model/cluster_file.h"
+#include "math/det_math.h"
 #include "model/initial_config.h"
+#include "model/random_start.h"
 #include "model/reduced_pressure.h"
 #include "model/shapes.h"
 #include "model/sizes.h"
@@ -39,6 +41,7 @@ struct BodySpec {
   bool hollow = true;
   double a = 0.0;  // 0 = contact length of the type
   int count = 0;
+  double fraction = 0.0;            // mole fraction when the line gives 'x=F' instead of a count (0: a count)
   std::string file;                 // cluster: the file as resolved
   std::vector<int> sphere_types;    // cluster
   std::vector<Vec3> positions;      // cluster, in the scene's length units until converted
@@ -46,14 +49,16 @@ struct BodySpec {
 
 const char* const kBodyForms =
     "expected 'sphere TYPE COUNT' or 'cube K hollow|filled TYPE COUNT [A]', 'rod|tetrahedron|octahedron K TYPE "
-    "COUNT [A]', 'platelet square K TYPE COUNT [A]', 'platelet hex RINGS TYPE COUNT [A]' or 'cluster FILE COUNT'";
+    "COUNT [A]', 'platelet square K TYPE COUNT [A]', 'platelet hex RINGS TYPE COUNT [A]' or 'cluster FILE COUNT' "
+    "(COUNT may be a mole fraction 'x=F' with 'bodies = N')";
 
 // The keys a scene may contain; sphere_type, body and n_pair repeat, every other key appears once.
 const std::set<std::string>& known_keys() {
   static const std::set<std::string> keys = {
       "units", "sphere_type", "body", "n", "n_pair", "kT", "temperature", "kappa", "dt", "ensemble",
       "p_star", "beta_p", "pressure", "tau_p", "cutoff", "skin", "integrator", "threads", "seed",
-      "lattice_spacing", "box", "orientations", "steps", "report_every", "volume"};
+      "lattice_spacing", "box", "orientations", "steps", "report_every", "volume",
+      "start", "start_packing_fraction", "start_attempts", "bodies"};
   return keys;
 }
 
@@ -276,6 +281,8 @@ class SceneReader {
     else if (k == "cutoff") cutoff(l);
     else if (k == "lattice_spacing" || k == "box") start_size(l);
     else if (k == "orientations") orientations(l);
+    else if (k == "start" || k == "start_packing_fraction" || k == "start_attempts") start_key(l);
+    else if (k == "bodies") bodies_total(l);
     else if (k == "volume") {
       expect_word(l, l.value == "hull" || l.value == "union", "'hull' or 'union'");
       volume_ = l.value == "union" ? VolumeConvention::Union : VolumeConvention::Hull;
@@ -387,7 +394,7 @@ class SceneReader {
     b.shape = "shape";
     b.k = static_cast<int>(integer(l, w[at], shape_min_k(b.kind), shape_max_k(b.kind), k_label));
     b.type = type_of(l, w[at + 1]);
-    b.count = static_cast<int>(integer(l, w[at + 2], 1, 100000000, "count"));
+    body_count(l, w[at + 2], b);
     if (w.size() == at + 4) {
       b.a = number(l, w[at + 3], "spacing A");
       if (!(b.a > 0)) fail(l, "spacing A must be > 0, got " + w[at + 3]);
@@ -397,7 +404,7 @@ class SceneReader {
   void cluster_body(const Line& l, const std::vector<std::string>& w, BodySpec& b) {
     b.shape = "cluster";
     b.file = !w[1].empty() && w[1][0] == '/' ? w[1] : scene_directory() + w[1];
-    b.count = static_cast<int>(integer(l, w[2], 1, 100000000, "count"));
+    body_count(l, w[2], b);
     std::vector<std::string> names;
     for (const SphereType& t : sc_.system.types) names.push_back(t.name);
     Cluster c;
@@ -429,14 +436,14 @@ class SceneReader {
     } else if (w.size() == 3 && w[0] == "sphere") {
       b.shape = "sphere";
       b.type = type_of(l, w[1]);
-      b.count = static_cast<int>(integer(l, w[2], 1, 100000000, "count"));
+      body_count(l, w[2], b);
     } else if ((w.size() == 5 || w.size() == 6) && w[0] == "cube") {
       b.shape = "cube";
       b.k = static_cast<int>(integer(l, w[1], 2, 100, "K (spheres per edge)"));
       if (w[2] != "hollow" && w[2] != "filled") fail(l, "cube fill must be 'hollow' or 'filled', got '" + w[2] + "'");
       b.hollow = w[2] == "hollow";
       b.type = type_of(l, w[3]);
-      b.count = static_cast<int>(integer(l, w[4], 1, 100000000, "count"));
+      body_count(l, w[4], b);
       if (w.size() == 6) b.a = number(l, w[5], "cube spacing A");
       if (w.size() == 6 && !(b.a > 0)) fail(l, "cube spacing A must be > 0, got " + w[5]);
     } else {
@@ -461,12 +468,136 @@ class SceneReader {
     sc_.params.n_overrides.push_back(o);
   }
 
+  // ---- the start: lattice or random, counts or mole fractions ----
+
+  // start = lattice|random, start_packing_fraction = X (0 < X < 1), start_attempts = N.
+  void start_key(const Line& l) {
+    if (l.key == "start") {
+      expect_word(l, l.value == "lattice" || l.value == "random", "'lattice' or 'random'");
+      start_kind_line_ = &l;
+      sc_.start = l.value;
+    } else if (l.key == "start_packing_fraction") {
+      start_fraction_line_ = &l;
+      start_fraction_ = positive(l);
+      if (!(start_fraction_ < 1.0)) fail(l, "must be < 1, got " + l.value);
+    } else {
+      start_attempts_line_ = &l;
+      start_attempts_ = static_cast<uint64_t>(integer(l, l.value, 1, 1000000000));
+    }
+  }
+
+  // bodies = N: the total that body lines giving mole fractions (x=F) share.
+  void bodies_total(const Line& l) {
+    bodies_line_ = &l;
+    bodies_total_ = integer(l, l.value, 1, 100000000);
+  }
+
+  // A body line's COUNT: a positive integer, or a mole fraction 'x=F' (0 < F <= 1) of 'bodies = N'.
+  void body_count(const Line& l, const std::string& text, BodySpec& b) const {
+    if (text.rfind("x=", 0) != 0) {
+      b.count = static_cast<int>(integer(l, text, 1, 100000000, "count"));
+      return;
+    }
+    b.fraction = number(l, text.substr(2), "mole fraction");
+    if (!(b.fraction > 0.0 && b.fraction <= 1.0)) fail(l, "mole fraction must be in (0, 1], got " + text.substr(2));
+  }
+
+  // Counts from mole fractions by the largest-remainder rule: component k first gets floor(x_k N), then
+  // the bodies still missing go one each to the largest remainders x_k N - floor(x_k N), ties to the
+  // earlier body line. The counts then sum to N exactly and each is within 1 of x_k N. Fractions must sum
+  // to 1 within 1e-6 (so 0.333333 three times is fine) and are divided by their sum first.
+  void resolve_fractions() {
+    const BodySpec* with_count = nullptr;
+    const BodySpec* with_fraction = nullptr;
+    double sum = 0.0;
+    for (const BodySpec& b : bodies_) {
+      (b.fraction > 0.0 ? with_fraction : with_count) = &b;
+      sum += b.fraction;
+    }
+    if (!with_fraction) {
+      if (bodies_line_)
+        fail(*bodies_line_, "is the total shared by body lines that give mole fractions (x=F); every body line gives a count");
+      return;
+    }
+    if (with_count)
+      fail(line_of(*with_count), "gives a count while line " + std::to_string(with_fraction->line) +
+                                     " gives a mole fraction; give all body lines as counts or all as x=F");
+    if (!bodies_line_) fail_file("body lines give mole fractions (x=F) but no 'bodies = N' gives the total");
+    if (std::fabs(sum - 1.0) > 1e-6) fail_file("the mole fractions of the body lines sum to " + std::to_string(sum) + ", not 1");
+    std::vector<double> remainder;
+    long long given = 0;
+    for (BodySpec& b : bodies_) {
+      const double exact = b.fraction / sum * static_cast<double>(bodies_total_);
+      b.count = static_cast<int>(std::floor(exact));
+      remainder.push_back(exact - b.count);
+      given += b.count;
+    }
+    for (; given < bodies_total_; ++given) {
+      size_t best = 0;
+      for (size_t k = 1; k < remainder.size(); ++k)
+        if (remainder[k] > remainder[best]) best = k;
+      ++bodies_[best].count;
+      remainder[best] = -1.0;
+    }
+    for (const BodySpec& b : bodies_)
+      if (b.count == 0)
+        fail(line_of(b), "mole fraction " + std::to_string(b.fraction) + " of " + std::to_string(bodies_total_) +
+                             " bodies rounds to no body; raise 'bodies' or the fraction");
+    total_bodies_ = bodies_total_;
+  }
+
+  const Line& line_of(const BodySpec& b) const {
+    for (const Line& l : lines_)
+      if (l.number == b.line) return l;
+    return lines_.front();
+  }
+
+  // Which keys go with which start.
+  void check_start() {
+    const bool random = sc_.start == "random";
+    if (random && start_line_ && start_line_->key == "lattice_spacing")
+      fail(*start_line_, "start = random (line " + std::to_string(start_kind_line_->number) +
+                             ") has no lattice; size it by box or start_packing_fraction");
+    for (const Line* l : {start_fraction_line_, start_attempts_line_})
+      if (l && !random) fail(*l, "is for 'start = random'; the lattice start is sized by lattice_spacing or box");
+    if (start_fraction_line_ && start_line_)
+      fail(*start_fraction_line_, "the start is already sized by '" + start_line_->key + "' on line " +
+                                      std::to_string(start_line_->number) + "; give either box or start_packing_fraction");
+  }
+
+  // The random start (model/random_start.h): in box if given, else in the box of start_packing_fraction
+  // (default 0.1) of the bodies' particle volumes; spheres of different bodies at least (d_i + d_j)/2 apart,
+  // d the BH diameters.
+  void place_random(const std::vector<int>& counts) {
+    RandomStart start;
+    start.counts = counts;
+    for (size_t t = 0; t < sc_.system.types.size(); ++t) {
+      const SphereType& st = sc_.system.types[t];
+      start.type_diameters.push_back(bh_diameter(st.sigma, st.epsilon, self_exponent(static_cast<int>(t)), sc_.params.kT));
+    }
+    double bodies_volume = 0.0;
+    for (size_t t = 0; t < counts.size(); ++t) bodies_volume += counts[t] * sc_.system.templates[t].particle_volume;
+    start.box = start_line_ ? start_value_ : det_root(bodies_volume / start_fraction_, 3);
+    start.random_orientations = sc_.random_orientations;
+    start.attempts_per_body = start_attempts_;
+    start.kT = sc_.params.kT;
+    start.seed = sc_.params.seed;
+    try {
+      sc_.start_packing_fraction = place_randomly(sc_.system, start).packing_fraction;
+    } catch (const Error& e) {
+      fail(*start_kind_line_, std::string(e.what()) + "; lower start_packing_fraction (or enlarge box), raise "
+                                  "start_attempts, or use start = lattice");
+    }
+  }
+
   // ---- whole-file checks ----
 
   void check_whole_file() {
     if (sc_.system.types.empty()) fail_file("no 'sphere_type = ...' line: the scene has no sphere types");
     if (bodies_.empty()) fail_file("no 'body = ...' line: the scene has no bodies");
     if (sc_.units.real() && !have_temperature_) fail_file("units = real needs 'temperature' (kelvin)");
+    resolve_fractions();
+    check_start();
     Params& p = sc_.params;
     if (!ensemble_line_) p.constant_pressure = pressure_line_ != nullptr;
     if (p.constant_pressure && !pressure_line_) fail_file("ensemble npt needs p_star, beta_p or pressure");
@@ -582,6 +713,7 @@ class SceneReader {
 
   // Simple cubic start: lattice_spacing as given, box / cells per side, or 2 x the largest particle.
   void place(const std::vector<int>& counts, double largest_side) {
+    if (sc_.start == "random") return place_random(counts);
     const bool by_box = start_line_ && start_line_->key == "box";
     int side = 1;
     while (static_cast<long long>(side) * side * side < total_bodies_) ++side;
@@ -594,6 +726,9 @@ class SceneReader {
     place_on_lattice(sc_.system, start);
     if (by_box) sc_.system.box = start_value_;  // exactly as given, not side x (L / side)
     sc_.lattice_spacing = start.spacing;
+    double bodies_volume = 0.0;
+    for (size_t t = 0; t < counts.size(); ++t) bodies_volume += counts[t] * sc_.system.templates[t].particle_volume;
+    sc_.start_packing_fraction = bodies_volume / sc_.system.volume();
   }
 
   std::string name_;
@@ -611,6 +746,13 @@ class SceneReader {
   const Line* ensemble_line_ = nullptr;
   const Line* start_line_ = nullptr;
   double start_value_ = 0.0;  // lattice spacing or box side
+  const Line* start_kind_line_ = nullptr;      // start = lattice|random
+  const Line* start_fraction_line_ = nullptr;  // start_packing_fraction
+  const Line* start_attempts_line_ = nullptr;
+  double start_fraction_ = 0.1;                // packing fraction of a random start sized by neither box
+  uint64_t start_attempts_ = 1000;             // random positions tried per body before giving up
+  const Line* bodies_line_ = nullptr;          // bodies = N, the total of mole-fraction body lines
+  long long bodies_total_ = 0;
 };
 
 }  // namespace

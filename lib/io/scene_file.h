@@ -25,8 +25,10 @@ struct Scene {
   std::string size_convention;   // "d^3" (sphere-only mixtures) or "particle volume"
   UnitSystem units;              // the file's unit system and its to-file-unit factors
   std::string pressure_key;      // "p_star", "beta_p" or "pressure": how the file gave the pressure; "" if none
-  double lattice_spacing = 0.0;  // spacing of the initial simple cubic lattice (internal length)
+  double lattice_spacing = 0.0;  // spacing of the initial simple cubic lattice (internal length); 0: random start
   bool random_orientations = false;
+  std::string start = "lattice";  // "lattice" or "random" (model/random_start.h)
+  double start_packing_fraction = 0.0;  // packing fraction of the start, either kind
 };
 
 // Throws fpk::Error with a one-line message; name is used as FILE in messages.

@@ -29,6 +29,10 @@ struct ThermoRow {
   double t_trans = 0.0;           // temperature_unit()
   double t_rot = 0.0;             // temperature_unit(); NaN without rotating bodies
   double eta = 0.0;               // 1 / time unit
+  // Only in files of scenes with cubes (a 12th column, P2_cubes): <P2> of the cube edges (SPEC section 6,
+  // analysis/cube_order.h), dimensionless; NaN in rows where it was not computed.
+  bool has_p2 = false;
+  double p2 = 0.0;
 };
 
 // Temperature (an internal k_B T) in the file's units, and that unit's name.
@@ -39,12 +43,12 @@ std::string temperature_unit(const UnitSystem& u);
 // (internal length^3), which turns beta p into p*. The row is in u's units.
 ThermoRow make_thermo_row(const Observables& o, double kT, double size_volume_mean, const UnitSystem& u);
 
-// Column names with u's units in brackets; ends in '\n'.
-std::string thermo_csv_header(const UnitSystem& u);
-std::string format_thermo_row(const ThermoRow& r);  // ends in '\n'
+// Column names with u's units in brackets; ends in '\n'. with_p2 adds the P2_cubes column.
+std::string thermo_csv_header(const UnitSystem& u, bool with_p2 = false);
+std::string format_thermo_row(const ThermoRow& r);  // ends in '\n'; the P2_cubes field if r.has_p2
 
 // Reads a file written by the functions above (any units: the header's column
-// names are checked, their units are not). Throws IoError if it cannot be opened and Error naming the line if a row is malformed. An incomplete last
+// names are checked, their units are not; with or without P2_cubes, every row as the header says). Throws IoError if it cannot be opened and Error naming the line if a row is malformed. An incomplete last
 // line (a run killed mid-write) is ignored.
 std::vector<ThermoRow> read_thermo_csv(const std::string& path);
 

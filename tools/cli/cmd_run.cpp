@@ -1,5 +1,6 @@
 // `fillerpack run`: steps a scene, writes its outputs on their schedules,
 // checkpoints, and handles interruption and resumption.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "interrupt.h"
 #include "io/error.h"
 #include "io/scene_file.h"
+#include "live_order.h"
 #include "options.h"
 #include "progress.h"
 #include "report.h"
@@ -64,14 +66,22 @@ int cmd_run(const std::vector<std::string>& args) {
     std::printf("  initial state: bodies, box and eta from %s (step 0 of this run)\n", opt.initial_state.c_str());
   if (!opt.resume && sim->relax_start().ran) std::printf("%s\n", sim->start_relaxation().summary().c_str());
   SummarySamples samples(plan.total_steps, plan.sample_every);
-  RunOutputs outputs(plan, *sim, sc.size_volume_mean, sc.units);
+  // <P2> of the cubes only if the scene has cubes, and only on its own schedule.
+  const LiveOrder order(sim->system(), plan.order_every, plan.total_steps);
+  auto order_at = [&](uint64_t step) {
+    if (!order.due(step)) return std::nan("");
+    const double p2 = order.p2(sim->system());
+    if (samples.in_second_half(step)) samples.add_order(step, p2);
+    return p2;
+  };
+  RunOutputs outputs(plan, *sim, sc.size_volume_mean, sc.units, order.active());
   if (opt.resume) {
     std::vector<std::string> notes = outputs.open_resumed(start);
     const std::string lost = samples.restore(plan.samples, start);
     if (!lost.empty()) notes.push_back(lost);
     for (const std::string& n : notes) std::fprintf(stderr, "fillerpack: warning: %s\n", n.c_str());
   } else {
-    outputs.open_fresh(*sim);
+    outputs.open_fresh(*sim, order_at(start));
     if (samples.due(start)) samples.add(sim->observables());
   }
 
@@ -82,10 +92,11 @@ int cmd_run(const std::vector<std::string>& args) {
   auto after_step = [&](uint64_t step) {
     const bool sample = samples.due(step), thermo = outputs.thermo_due(step);
     const bool report = step % plan.report_every == 0 || step == plan.total_steps;
+    const double p2 = order_at(step);
     if (sample || thermo || report) {
       const fpk::Observables o = sim->observables();
       if (sample) samples.add(o);
-      if (thermo) outputs.write_thermo(o);
+      if (thermo) outputs.write_thermo(o, p2);
       if (report) progress.report(o);
     }
     if (outputs.frames_due(step)) outputs.write_frames(sim->system());
@@ -143,7 +154,9 @@ int cmd_run(const std::vector<std::string>& args) {
                 static_cast<unsigned long long>(plan.total_steps), static_cast<unsigned long long>(sim->state_hash()));
     return signal != 0 ? 128 + signal : kExitStopped;
   }
-  print_summary(sc, *sim, plan, samples, secs, step - start);
+  const RunSummary summary = summarise(*sim, sc, samples, order, secs, step - start);
+  print_summary(sc, *sim, plan, summary);
+  if (!plan.results.empty()) write_results(plan.results, sc, *sim, summary);
   return kExitOk;
 }
 

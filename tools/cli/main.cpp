@@ -20,7 +20,7 @@ int help(const std::vector<std::string>& args) {
   }
   const char* text = cli::usage_of(args[0]);
   if (!text) {
-    std::fprintf(stderr, "fillerpack help: unknown command '%s' (commands: run, check, validate, analyze)\n", args[0].c_str());
+    std::fprintf(stderr, "fillerpack help: unknown command '%s' (commands: run, check, validate, analyze, sweep)\n", args[0].c_str());
     return cli::kExitUsage;
   }
   std::printf("%s", text);
@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
     if (command == "check") return cli::cmd_check(args);
     if (command == "validate") return cli::cmd_validate(args);
     if (command == "analyze") return cli::cmd_analyze(args);
-    std::fprintf(stderr, "fillerpack: unknown command '%s' (commands: run, check, validate, analyze; see 'fillerpack --help')\n",
+    if (command == "sweep") return cli::cmd_sweep(args);
+    std::fprintf(stderr, "fillerpack: unknown command '%s' (commands: run, check, validate, analyze, sweep; see 'fillerpack --help')\n",
                  command.c_str());
     return cli::kExitUsage;
   } catch (const cli::UsageError& e) {

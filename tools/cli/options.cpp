@@ -87,6 +87,8 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else if (n == "--trajectory-every") o.trajectory_every = interval(a);
     else if (n == "--checkpoint-every") o.checkpoint_every = interval(a);
     else if (n == "--report-every") o.report_every = interval(a);
+    else if (n == "--order-every") o.order_every = interval(a);
+    else if (n == "--results") o.results = a.value("a file name");
     else if (n == "--no-thermo") { a.no_value(); o.no_thermo = true; }
     else if (n == "--no-trajectory") { a.no_value(); o.no_trajectory = true; }
     else if (n == "--no-checkpoint") { a.no_value(); o.no_checkpoint = true; }
@@ -127,6 +129,48 @@ CheckOptions parse_check_options(const std::vector<std::string>& args) {
     else take_scene(o.scene, n);
   }
   if (!o.help && o.scene.empty()) throw UsageError("missing SCENE (the scene file to check)");
+  return o;
+}
+
+SweepOptions parse_sweep_options(const std::vector<std::string>& args) {
+  SweepOptions o;
+  Args a(args);
+  bool have_values = false;
+  while (a.next()) {
+    const std::string n = a.name();
+    if (n == "-h" || n == "--help") { a.no_value(); o.help = true; }
+    else if (n == "--param") o.param = a.value("a parameter name");
+    else if (n == "--values") {
+      const std::string list = a.value("a comma-separated list of values");
+      have_values = true;
+      size_t pos = 0;
+      for (;;) {
+        const size_t comma = list.find(',', pos);
+        const std::string v = list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+        if (v.empty()) throw UsageError("option --values: empty value in '" + list + "'");
+        if (v.find_first_of(" \t/#=") != std::string::npos)
+          throw UsageError("option --values: '" + v + "' is not a value (no spaces, '/', '#' or '=')");
+        for (const std::string& seen : o.values)
+          if (seen == v) throw UsageError("option --values: '" + v + "' is given twice");
+        o.values.push_back(v);
+        if (comma == std::string::npos) break;
+        pos = comma + 1;
+      }
+    }
+    else if (n == "--jobs" || n == "-j")
+      o.jobs = static_cast<unsigned>(parse_number(n, a.value("a job count"), 1, 256, "a job count in 1..256"));
+    else if (n == "--threads") o.threads = threads(a);
+    else if (n == "--steps") o.steps = static_cast<long long>(parse_number(n, a.value("a step count"), 1, kMaxSteps, "a step count >= 1"));
+    else if (n == "-o" || n == "--output") o.dir = a.value("a directory");
+    else if (n == "--resume") { a.no_value(); o.resume = true; }
+    else if (n == "-q" || n == "--quiet") { a.no_value(); o.quiet = true; }
+    else if (a.is_option()) unknown(n);
+    else take_scene(o.scene, n);
+  }
+  if (o.help) return o;
+  if (o.scene.empty()) throw UsageError("missing SCENE (the scene file to sweep)");
+  if (o.param.empty()) throw UsageError("missing --param NAME (the parameter to sweep)");
+  if (!have_values) throw UsageError("missing --values v1,v2,... (the parameter's values)");
   return o;
 }
 

@@ -25,6 +25,8 @@ struct RunOptions {
   std::string thermo, trajectory, spheres, checkpoint;  // explicit paths; empty: from the prefix
   bool no_thermo = false, no_trajectory = false, no_checkpoint = false, write_spheres = false;
   uint64_t thermo_every = 0, trajectory_every = 0, checkpoint_every = 0, report_every = 0;  // 0: default
+  uint64_t order_every = 0;    // live cube <P2> interval; 0: the thermo interval
+  std::string results;         // the summary as CSV (report.h write_results); empty: none
   // A checkpoint whose bodies, box and eta start the run; everything else (dt, integrator, seed, ...)
   // comes from the scene. Empty: the scene's own start.
   std::string initial_state;
@@ -41,6 +43,19 @@ struct CheckOptions {
   int threads = 0;
 };
 
+struct SweepOptions {
+  bool help = false;
+  std::string scene;
+  std::string param;               // sweep_param.h
+  std::vector<std::string> values; // as given, in order
+  unsigned jobs = 1;               // points run at once, each a process of its own
+  int threads = 0;                 // threads per point; 0: the scene's
+  long long steps = -1;            // -1: the scene's
+  std::string dir;                 // output directory; empty: SCENEBASE_sweep_PARAM
+  bool resume = false;
+  bool quiet = false;
+};
+
 // An unsigned decimal in [min, max] for option; what says what was expected. Throws UsageError.
 unsigned long long parse_number(const std::string& option, const std::string& text, unsigned long long min,
                                 unsigned long long max, const char* what);
@@ -48,5 +63,6 @@ unsigned long long parse_number(const std::string& option, const std::string& te
 // Both throw UsageError naming the offending option.
 RunOptions parse_run_options(const std::vector<std::string>& args);
 CheckOptions parse_check_options(const std::vector<std::string>& args);
+SweepOptions parse_sweep_options(const std::vector<std::string>& args);
 
 }  // namespace cli

@@ -23,6 +23,8 @@ RunPlan make_run_plan(const RunOptions& o, const fpk::Scene& sc) {
   p.trajectory_every = o.trajectory_every ? o.trajectory_every : std::max<uint64_t>(1, p.total_steps / 100);
   p.checkpoint_every = o.checkpoint_every ? o.checkpoint_every : p.report_every;
   p.sample_every = p.total_steps >= 1000 ? p.total_steps / 1000 : 1;
+  p.order_every = o.order_every ? o.order_every : p.thermo_every;
+  p.results = o.results;
 
   const std::string prefix = o.output.empty() ? scene_base_name(o.scene) : o.output;
   if (!o.no_thermo) p.thermo = o.thermo.empty() ? prefix + ".thermo.csv" : o.thermo;

@@ -15,7 +15,9 @@ struct RunPlan {
   uint64_t total_steps = 0;
   uint64_t report_every = 1, thermo_every = 1, trajectory_every = 1, checkpoint_every = 1;
   uint64_t sample_every = 1;  // summary samples, taken over the second half
+  uint64_t order_every = 1;   // live <P2> of the cubes (scenes with cubes only)
   std::string thermo, trajectory, spheres, checkpoint, samples;  // empty: not written
+  std::string results;  // the summary as CSV; empty: not written
 };
 
 RunPlan make_run_plan(const RunOptions& o, const fpk::Scene& scene);

@@ -17,6 +17,13 @@ struct Sample {
   double packing_fraction = 0.0, pressure = 0.0, t_trans = 0.0, t_rot = 0.0;
 };
 
+// <P2> of the cube edges at a step (live_order.h): on the order schedule, not the samples', so a series
+// of its own.
+struct OrderSample {
+  uint64_t step = 0;
+  double p2 = 0.0;
+};
+
 class SummarySamples {
  public:
   SummarySamples(uint64_t total_steps, uint64_t every) : total_(total_steps), every_(every) {}
@@ -24,6 +31,10 @@ class SummarySamples {
   bool due(uint64_t step) const { return step > total_ / 2 && (step % every_ == 0 || step == total_); }
   void add(const fpk::Observables& o);
   const std::vector<Sample>& samples() const { return samples_; }
+  // Order samples are taken over the second half too, whenever the live order is computed there.
+  bool in_second_half(uint64_t step) const { return step > total_ / 2; }
+  void add_order(uint64_t step, double p2) { order_.push_back({step, p2}); }
+  const std::vector<OrderSample>& order_samples() const { return order_; }
   uint64_t total_steps() const { return total_; }
 
   // Written to a temporary file and renamed; throws fpk::IoError.
@@ -35,6 +46,7 @@ class SummarySamples {
  private:
   uint64_t total_, every_;
   std::vector<Sample> samples_;
+  std::vector<OrderSample> order_;
 };
 
 }  // namespace cli

@@ -10,6 +10,7 @@ extern const char* const kRunUsage;
 extern const char* const kCheckUsage;
 extern const char* const kValidateUsage;
 extern const char* const kAnalyzeUsage;
+extern const char* const kSweepUsage;
 
 // The usage text of a subcommand, or nullptr if there is no such subcommand.
 const char* usage_of(const std::string& command);
