@@ -65,3 +65,14 @@ if(Python3_Interpreter_FOUND)
            $<TARGET_FILE:fillerpack_cli> ${FPK_CLI_SCENE} ${FPK_CLI_WORK}/analyze)
   set_tests_properties(cli_analyze PROPERTIES TIMEOUT 60)
 endif()
+
+# Issue 6: live cube <P2> in run, `fillerpack sweep` (two points in parallel, resume, interrupt, d/l, x:K).
+add_test(NAME cli_sweep_help COMMAND fillerpack_cli help sweep)
+set_tests_properties(cli_sweep_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: fillerpack sweep SCENE --param NAME.*d/l.*--resume")
+if(Python3_Interpreter_FOUND)
+  foreach(t live_order sweep)
+    add_test(NAME cli_${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/${t}_test.py
+             $<TARGET_FILE:fillerpack_cli> ${FPK_CLI_SCENE} ${FPK_CLI_WORK}/${t})
+    set_tests_properties(cli_${t} PROPERTIES TIMEOUT 120)
+  endforeach()
+endif()

@@ -143,4 +143,35 @@ TEST(ThermoCsv, MalformedRowNamesTheLine) {
   std::filesystem::remove(path);
 }
 
+// Scenes with cubes add <P2> as a 12th column (nan in rows between its steps); files of either width read
+// back and are cut for a resume by the columns their own header names.
+TEST(ThermoCsv, OrderColumnOfScenesWithCubes) {
+  const std::string h = fpk::thermo_csv_header(fpk::reduced_units(), true);
+  EXPECT_NE(h.find(",eta [1/t],P2_cubes [1]\n"), std::string::npos) << h;
+  fpk::ThermoRow with = row(10), between = row(20);
+  with.has_p2 = between.has_p2 = true;
+  with.p2 = 0.8125;
+  between.p2 = std::nan("");
+  const std::string r10 = fpk::format_thermo_row(with), r20 = fpk::format_thermo_row(between);
+  EXPECT_EQ(std::count(r10.begin(), r10.end(), ','), 11);
+  EXPECT_EQ(r20.substr(r20.size() - 5), ",nan\n");
+  const std::string path = temp_path("order");
+  write_file(path, h + r10 + r20);
+  const std::vector<fpk::ThermoRow> rows = fpk::read_thermo_csv(path);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_TRUE(rows[0].has_p2);
+  EXPECT_EQ(rows[0].p2, 0.8125);
+  EXPECT_TRUE(std::isnan(rows[1].p2));
+  EXPECT_EQ(fpk::thermo_csv_prefix_through_step(path, 15), h.size() + r10.size());
+  // An 11-column row under a 12-column header (or the reverse) is malformed.
+  write_file(path, h + fpk::format_thermo_row(row(0)));
+  EXPECT_THROW(fpk::read_thermo_csv(path), fpk::Error);
+  write_file(path, fpk::thermo_csv_header(fpk::reduced_units()) + r10);
+  EXPECT_THROW(fpk::read_thermo_csv(path), fpk::Error);
+  // A 13th column is not ours.
+  write_file(path, h.substr(0, h.size() - 1) + ",extra\n");
+  EXPECT_THROW(fpk::read_thermo_csv(path), fpk::Error);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
