@@ -53,6 +53,8 @@ typedef enum fpk_status {
 #define FPK_CUTOFF_PER_PAIR 1 /* r_c,ij = 2 d_ij */
 #define FPK_INTEGRATOR_NO_SQUISH 0 /* velocity Verlet with NO_SQUISH rotation (default) */
 #define FPK_INTEGRATOR_FINCHAM 1   /* the paper's leapfrog with Fincham's implicit quaternion step */
+#define FPK_VOLUME_HULL 0  /* particle volume: the offset hull of SPEC section 3 (l^3 for a cube; the default) */
+#define FPK_VOLUME_UNION 1 /* particle volume: the union of the spheres (docs/shapes.md) */
 
 typedef struct fpk_sim fpk_sim; /* opaque */
 
@@ -113,6 +115,11 @@ FPK_API fpk_status fpk_sim_set_seed(fpk_sim* sim, uint64_t seed);        /* defa
 FPK_API fpk_status fpk_sim_set_cutoff(fpk_sim* sim, int32_t mode, double r_cut);
 FPK_API fpk_status fpk_sim_set_integrator(fpk_sim* sim, int32_t integrator);
 FPK_API fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin);          /* Verlet skin, default 0.3 */
+/* The particle-volume convention of every cube and shape template (FPK_VOLUME_HULL, the default, or
+ * FPK_VOLUME_UNION), as the scene key 'volume = hull|union': it sets packing fractions and, for scenes with
+ * shaped bodies, the size volumes of p*. Free spheres are pi d^3 / 6 either way; fpk_sim_add_template keeps the
+ * particle_volume it is given. Setup only; applies to every template, whenever added. */
+FPK_API fpk_status fpk_sim_set_volume_convention(fpk_sim* sim, int32_t convention);
 /* 1..1024; allowed at any time. */
 FPK_API fpk_status fpk_sim_set_threads(fpk_sim* sim, int32_t threads);
 /* Validates the setup, draws the initial momenta, computes the first forces; the setup is then frozen. */

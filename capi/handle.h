@@ -49,6 +49,7 @@ struct fpk_sim {
   fpk::Params params;
   PressureRequest pressure = PressureRequest::ConstantVolume;
   double pressure_value = 0.0;
+  fpk::VolumeConvention volume = fpk::VolumeConvention::Hull;  // of cube and shape templates
   // After start.
   std::unique_ptr<fpk::Simulation> sim;
 };

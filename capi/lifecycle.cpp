@@ -36,11 +36,11 @@ void build_templates(const fpk_sim& h, fpk::System& sys, std::vector<double>& la
         size = d;
       } else if (r.kind == TemplateRequest::Kind::Shape) {
         const double a = r.spacing > 0 ? r.spacing : fpk::contact_length(st.sigma, st.epsilon, h.params.n, h.params.kT);
-        t = fpk::make_shape_template(r.shape, r.type, r.per_edge, a, d, sys.types);
+        t = fpk::make_shape_template(r.shape, r.type, r.per_edge, a, d, sys.types, h.volume);
         size = fpk::shape_size(r.shape, r.per_edge, a, d);
       } else {
         const double a = r.spacing > 0 ? r.spacing : fpk::contact_length(st.sigma, st.epsilon, h.params.n, h.params.kT);
-        t = fpk::make_cube_template(r.type, r.per_edge, a, r.hollow, d, sys.types);
+        t = fpk::make_cube_template(r.type, r.per_edge, a, r.hollow, d, sys.types, h.volume);
         size = fpk::cube_side(r.per_edge, a, d);
       }
     }

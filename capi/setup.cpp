@@ -295,6 +295,17 @@ fpk_status fpk_sim_set_integrator(fpk_sim* sim, int32_t integrator) {
   });
 }
 
+fpk_status fpk_sim_set_volume_convention(fpk_sim* sim, int32_t convention) {
+  FPK_ENTRY;
+  const char* fn = __func__;
+  FPK_TRY(need_setup(fn, sim));
+  if (convention != FPK_VOLUME_HULL && convention != FPK_VOLUME_UNION)
+    return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'convention' must be FPK_VOLUME_HULL (0) or FPK_VOLUME_UNION (1), got " +
+                                     std::to_string(convention));
+  sim->volume = convention == FPK_VOLUME_UNION ? fpk::VolumeConvention::Union : fpk::VolumeConvention::Hull;
+  return FPK_OK;
+}
+
 fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin) {
   FPK_ENTRY;
   return set_param(__func__, sim, [&] { return need_finite("fpk_sim_set_skin", skin, "skin", 0.0, false); },

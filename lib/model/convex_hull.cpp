@@ -42,8 +42,14 @@ Vec3 perpendicular(const Vec3& n) {
 
 // 2D polygon clipping by alpha s + beta t <= gamma (Sutherland-Hodgman, one half-plane).
 void clip(std::vector<double>& s, std::vector<double>& t, double alpha, double beta, double gamma) {
-  std::vector<double> ns, nt;
   const size_t n = s.size();
+  // A half-plane that holds every vertex leaves the polygon as it is (every vertex kept, no crossing): return
+  // before building a copy. Most planes of a large hull miss most facets, so this is where the time went; the
+  // result is the same bits as the full pass, which would rebuild the same polygon.
+  bool inside = true;
+  for (size_t i = 0; i < n && inside; ++i) inside = alpha * s[i] + beta * t[i] - gamma <= 0;
+  if (inside) return;
+  std::vector<double> ns, nt;
   for (size_t i = 0; i < n; ++i) {
     const size_t j = (i + 1) % n;
     const double fi = alpha * s[i] + beta * t[i] - gamma;

@@ -27,11 +27,13 @@ double min_image(double dx, double box) { return dx - box * std::floor(dx / box 
 
 // Placed spheres in a cell grid of cells at least as wide as the largest clearance, so a trial sphere
 // only meets the 27 cells around its own. Too small a box for 3 cells per side: one cell, every pair.
+// At most about two cells per sphere: a dilute start in a huge box gets coarser cells, not a huge grid.
 class PlacedSpheres {
  public:
-  PlacedSpheres(double box, double widest) : box_(box) {
+  PlacedSpheres(double box, double widest, size_t spheres) : box_(box) {
     const double cells = std::floor(box / widest);
-    n_ = cells >= 3.0 ? static_cast<int>(std::min(cells, 200.0)) : 1;
+    n_ = cells >= 3.0 ? static_cast<int>(std::min(cells, 1024.0)) : 1;
+    while (n_ > 3 && static_cast<double>(n_) * n_ * n_ > 2.0 * static_cast<double>(spheres) + 27.0) --n_;
     cells_.resize(static_cast<size_t>(n_) * n_ * n_);
   }
 
@@ -128,7 +130,9 @@ RandomStartReport place_randomly(System& s, const RandomStart& start) {
   for (int t : order) asked += s.templates[t].particle_volume;
   asked /= volume;
 
-  PlacedSpheres placed(start.box, *std::max_element(start.type_diameters.begin(), start.type_diameters.end()));
+  size_t spheres = 0;
+  for (int t : order) spheres += s.templates[t].positions.size();
+  PlacedSpheres placed(start.box, *std::max_element(start.type_diameters.begin(), start.type_diameters.end()), spheres);
   RandomStartReport report;
   double filled = 0.0;
   uint64_t draw = 0;  // running index of the attempt: every attempt has draws of its own

@@ -77,7 +77,35 @@ int main(void) {
   CHECK(close_to(hull, pi * d * d * d / 6, 1e-14) && close_to(uni, hull, 1e-12));
 
   CHECK(fpk_sim_run(sim, 5) == FPK_OK);
+  EXPECT_FAIL(fpk_sim_set_volume_convention(sim, FPK_VOLUME_UNION), FPK_ERR_STATE, "frozen");
   fpk_sim_destroy(sim);
+
+  /* The union convention: 8 paper cubes in a box of side 20 pack the union volume, 8 x 15.8898... / 8000, and
+   * p* = beta p <s> uses it as the size volume; the hull convention gives (2 + d)^3 per cube. */
+  {
+    const double centres[24] = {2.5, 2.5, 2.5, 12.5, 2.5, 2.5, 2.5, 12.5, 2.5, 2.5, 2.5, 12.5,
+                                12.5, 12.5, 2.5, 12.5, 2.5, 12.5, 2.5, 12.5, 12.5, 12.5, 12.5, 12.5};
+    int conv;
+    for (conv = 0; conv < 2; ++conv) {
+      double xi = 0, vol_h = 0, vol_u = 0;
+      CHECK(fpk_sim_create(&sim) == FPK_OK);
+      EXPECT_FAIL(fpk_sim_set_volume_convention(sim, 2), FPK_ERR_INVALID, "'convention'");
+      EXPECT_FAIL(fpk_sim_set_volume_convention(sim, -1), FPK_ERR_INVALID, "FPK_VOLUME_UNION (1)");
+      EXPECT_FAIL(fpk_sim_set_volume_convention(NULL, FPK_VOLUME_HULL), FPK_ERR_NULL, "'sim'");
+      CHECK(fpk_sim_set_volume_convention(sim, conv ? FPK_VOLUME_UNION : FPK_VOLUME_HULL) == FPK_OK &&
+            strcmp(fpk_last_error(), "") == 0);
+      CHECK(fpk_sim_add_sphere_type(sim, "s", 1, 1, 1, &type) == FPK_OK);
+      CHECK(fpk_sim_add_cube_template(sim, type, 3, 1, 0, &k) == FPK_OK);
+      CHECK(fpk_sim_add_bodies(sim, k, 8, centres, NULL) == FPK_OK);
+      CHECK(fpk_sim_set_box(sim, 20.0) == FPK_OK);
+      CHECK(fpk_sim_start(sim) == FPK_OK);
+      CHECK(fpk_sim_packing_fraction(sim, &xi) == FPK_OK);
+      CHECK(fpk_sim_template_volumes(sim, k, &vol_h, &vol_u) == FPK_OK);
+      CHECK(close_to(xi, 8 * (conv ? vol_u : vol_h) / 8000.0, 1e-12));
+      CHECK(conv ? close_to(vol_u, 15.8898479324, 1e-9) : close_to(vol_h, (2 + d) * (2 + d) * (2 + d), 1e-12));
+      fpk_sim_destroy(sim);
+    }
+  }
   printf("shapes: ok\n");
   return 0;
 }

@@ -19,8 +19,11 @@ check(header.startswith("step,time [t],volume [l^3],box [l],packing_fraction [1]
       "CSV header: " + header)
 check(len(rows) == steps // thermo_every + 1, "CSV has %d rows, expected %d" % (len(rows), steps // thermo_every + 1))
 check([int(r[0]) for r in rows] == list(range(0, steps + 1, thermo_every)), "CSV steps")
+# The quick scene has cubes: <P2> of their edges is the 12th column (on the thermo schedule by default).
+check(header.endswith(",eta [1/t],P2_cubes [1]"), "CSV header lacks P2_cubes: " + header)
 for r in rows:
-    check(len(r) == 11, "CSV row has %d columns" % len(r))
+    check(len(r) == 12, "CSV row has %d columns" % len(r))
+    check(1.0 / 3.0 - 1e-9 <= float(r[11]) <= 1.0 + 1e-12, "P2_cubes %s out of [1/3, 1]" % r[11])
     box, volume = float(r[3]), float(r[2])
     check(abs(box ** 3 - volume) < 1e-6 * volume, "CSV volume != box^3")
     check(abs(float(r[6]) - float(r[5])) < 1e-9, "beta p != p / kT (kT = 1)")

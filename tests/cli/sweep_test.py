@@ -2,6 +2,7 @@
 points' own runs; a rerun with --resume redoes nothing; a sweep stopped by SIGTERM resumes to the bitwise
 state of an uninterrupted one; d/l, x:K and count:K points are the scenes they should be; bad input is
 reported."""
+import fcntl
 import math
 import os
 import re
@@ -60,6 +61,13 @@ check([r[0] for r in csv_rows(os.path.join(sw, "sweep.csv"))[1]] == ["2", "4", "
 changed = run([exe, "sweep", scene, "--param", "p_star", "--values", "2", "--steps", "400", "-o", sw, "--resume"],
               expect_rc=1)
 check("is not the scene this sweep makes" in changed.stderr, "a changed point must be refused:\n" + changed.stderr)
+
+# A point whose run.lock another process holds (an orphaned run) is not started twice.
+with open(os.path.join(sw, "p_star=2", "run.lock"), "w") as held:
+    fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    busy = run([exe, "sweep", scene, "--param", "p_star", "--values", "2,4", "--steps", "300", "-o", sw, "--resume"],
+               expect_rc=1)
+    check("is being run by another process" in busy.stderr, "a held point lock must be refused:\n" + busy.stderr)
 
 # ---- interrupted and resumed: bitwise the uninterrupted state ----
 steps = "4000"

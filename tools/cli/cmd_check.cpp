@@ -168,8 +168,9 @@ int cmd_check(const std::vector<std::string>& args) {
   std::printf("  %zu bodies, %zu spheres, %zu sphere type(s), %zu body template(s); %llu steps of dt = %g %s\n",
               s.bodies.size(), s.sphere_count(), s.types.size(), s.templates.size(),
               static_cast<unsigned long long>(sc.steps), u.time(sc.params.dt), u.t.c_str());
-  std::printf("  start: box side %.6f %s, volume %.6g %s, packing fraction xi = %.6f\n", u.length(s.box), u.L.c_str(),
-              u.volume(s.volume()), u.L3.c_str(), o.packing_fraction);
+  std::printf("  start (%s): box side %.6f %s, volume %.6g %s, packing fraction xi = %.6f\n",
+              sc.start == "random" ? "random, spheres of different bodies >= (d_i + d_j)/2 apart" : "simple cubic lattice",
+              u.length(s.box), u.L.c_str(), u.volume(s.volume()), u.L3.c_str(), o.packing_fraction);
   print_types(sc, sim, u);
   print_templates(sc, u);
   print_pressure(sc, sim.params(), u);

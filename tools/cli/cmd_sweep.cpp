@@ -6,6 +6,7 @@
 // others exactly as an uninterrupted sweep would.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -66,7 +67,7 @@ class SweepSignals {
 
 struct Point {
   std::string value;
-  fs::path dir, scene, results, checkpoint, log, wall;
+  fs::path dir, scene, results, checkpoint, log, wall, lock;
   std::string scene_text;
   enum class State { Pending, Running, Done, Failed, Stopped } state = State::Pending;
   pid_t pid = 0;
@@ -102,6 +103,23 @@ std::string self_binary() {
   return p.string();
 }
 
+// An exclusive lock on the point's lock file, held by the run that works on it: the child inherits the
+// descriptor, so the lock lasts as long as the run, even if the sweep itself is killed. A second sweep (or
+// --resume while an orphaned run goes on) then cannot start the same point twice. Returns the descriptor,
+// or -1 if another process holds the lock.
+int lock_point(const Point& p) {
+  const int fd = open(p.lock.c_str(), O_RDWR | O_CREAT, 0644);
+  if (fd < 0) throw fpk::IoError("sweep: cannot open " + p.lock.string() + ": " + std::strerror(errno));
+  if (flock(fd, LOCK_EX | LOCK_NB) == 0) return fd;
+  close(fd);
+  return -1;
+}
+
+[[noreturn]] void busy(const SweepOptions& o, const Point& p) {
+  throw fpk::Error("sweep: point " + o.param + " = " + p.value + " is being run by another process (it holds " +
+                   p.lock.string() + "); wait for it to finish or stop it, then --resume");
+}
+
 pid_t launch(const std::string& binary, const Point& p, const SweepOptions& o) {
   std::vector<std::string> args = {binary, "run", p.scene.string(), "-o", (p.dir / "run").string(), "--results",
                                    p.results.string(), "-q"};
@@ -111,8 +129,13 @@ pid_t launch(const std::string& binary, const Point& p, const SweepOptions& o) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  const int lock = lock_point(p);
+  if (lock < 0) busy(o, p);
   const pid_t pid = fork();
-  if (pid < 0) throw fpk::Error(std::string("sweep: fork failed: ") + std::strerror(errno));
+  if (pid < 0) {
+    close(lock);
+    throw fpk::Error(std::string("sweep: fork failed: ") + std::strerror(errno));
+  }
   if (pid == 0) {
     setpgid(0, 0);
     signal(SIGINT, SIG_DFL);
@@ -128,6 +151,7 @@ pid_t launch(const std::string& binary, const Point& p, const SweepOptions& o) {
     _exit(127);
   }
   setpgid(pid, pid);  // also here, so the group exists before any signal is passed on
+  close(lock);        // the child's copy keeps the lock
   return pid;
 }
 
@@ -282,6 +306,7 @@ std::vector<Point> plan_points(const SweepOptions& o, const fs::path& dir) {
     p.checkpoint = p.dir / "run.ckpt";
     p.log = p.dir / "run.log";
     p.wall = p.dir / "wall_time";
+    p.lock = p.dir / "run.lock";
     p.scene_text = point_scene_text(text.str(), o.scene, o.param, v, o.steps);
     try {
       fpk::parse_scene(p.scene_text, p.scene.string());
@@ -309,6 +334,9 @@ void prepare(const SweepOptions& o, const fs::path& dir, std::vector<Point>& poi
       fs::create_directories(p.dir);
       fpk::write_text_atomically(p.scene.string(), p.scene_text);
     }
+    const int lock = lock_point(p);  // checked for every point before any starts
+    if (lock < 0) busy(o, p);
+    close(lock);
   }
 }
 

@@ -35,6 +35,7 @@ __all__ = [
     "FPK_ABI_VERSION", "FPK_OK", "FPK_ERR_NULL", "FPK_ERR_INVALID", "FPK_ERR_IO", "FPK_ERR_NUMERIC",
     "FPK_ERR_BUFFER_SIZE", "FPK_ERR_STATE", "FPK_CANCELLED", "FPK_ERR_INTERNAL",
     "CUTOFF_GLOBAL", "CUTOFF_PER_PAIR", "INTEGRATOR_NO_SQUISH", "INTEGRATOR_FINCHAM",
+    "VOLUME_HULL", "VOLUME_UNION",
     "FillerpackError", "FillerpackNullError", "FillerpackInvalidError", "FillerpackIOError",
     "FillerpackNumericError", "FillerpackBufferSizeError", "FillerpackStateError", "FillerpackCancelled",
     "Cancelled", "FillerpackInternalError", "FillerpackLibraryError",
@@ -58,6 +59,8 @@ CUTOFF_GLOBAL = 0
 CUTOFF_PER_PAIR = 1
 INTEGRATOR_NO_SQUISH = 0
 INTEGRATOR_FINCHAM = 1
+VOLUME_HULL = 0
+VOLUME_UNION = 1
 
 _STATUS_NAMES = {
     FPK_OK: "FPK_OK", FPK_ERR_NULL: "FPK_ERR_NULL", FPK_ERR_INVALID: "FPK_ERR_INVALID",
@@ -190,6 +193,7 @@ _PROTOTYPES = {
     "fpk_sim_set_cutoff": (_STATUS, [_SIM, c_int32, c_double]),
     "fpk_sim_set_integrator": (_STATUS, [_SIM, c_int32]),
     "fpk_sim_set_skin": (_STATUS, [_SIM, c_double]),
+    "fpk_sim_set_volume_convention": (_STATUS, [_SIM, c_int32]),
     "fpk_sim_set_threads": (_STATUS, [_SIM, c_int32]),
     "fpk_sim_start": (_STATUS, [_SIM]),
     # running
@@ -434,6 +438,7 @@ def _shaped(buf, n, width):
 
 
 _CUTOFF_NAMES = {"global": CUTOFF_GLOBAL, "per_pair": CUTOFF_PER_PAIR, "per-pair": CUTOFF_PER_PAIR}
+_VOLUME_NAMES = {"hull": VOLUME_HULL, "union": VOLUME_UNION}
 _INTEGRATOR_NAMES = {"no_squish": INTEGRATOR_NO_SQUISH, "no-squish": INTEGRATOR_NO_SQUISH,
                      "fincham": INTEGRATOR_FINCHAM}
 
@@ -651,6 +656,11 @@ class Simulation:
 
     def set_skin(self, skin):
         self._call("set_skin", "fpk_sim_set_skin", _float("set_skin", "skin", skin))
+
+    def set_volume_convention(self, convention):
+        """VOLUME_HULL / 'hull' (default, l^3 for a cube) or VOLUME_UNION / 'union': cube and shape templates."""
+        self._call("set_volume_convention", "fpk_sim_set_volume_convention",
+                   _named("set_volume_convention", "convention", convention, _VOLUME_NAMES))
 
     def set_threads(self, threads):
         """1..1024, at any time (threads never change results)."""
