@@ -58,6 +58,8 @@ static void bad_values(void) {
   EXPECT_FAIL(fpk_sim_set_cutoff(sim, 7, 0.0), FPK_ERR_INVALID, "'mode'");
   EXPECT_FAIL(fpk_sim_set_cutoff(sim, FPK_CUTOFF_PER_PAIR, 2.0), FPK_ERR_INVALID, "'r_cut'");
   EXPECT_FAIL(fpk_sim_set_integrator(sim, 9), FPK_ERR_INVALID, "'integrator'");
+  EXPECT_FAIL(fpk_sim_set_volume_convention(sim, 2), FPK_ERR_INVALID, "'convention'");
+  EXPECT_FAIL(fpk_sim_set_volume_convention(NULL, FPK_VOLUME_UNION), FPK_ERR_NULL, "'sim'");
   EXPECT_FAIL(fpk_sim_set_box(sim, -1.0), FPK_ERR_INVALID, "'side'");
   EXPECT_FAIL(fpk_sim_add_sphere_type(sim, "a", 1.0, NAN, 1.0, &t), FPK_ERR_INVALID, "'epsilon'");
   EXPECT_FAIL(fpk_sim_add_sphere_template(sim, 0, &t), FPK_ERR_INVALID, "'type'");
@@ -95,6 +97,7 @@ static void out_of_order(const char* scene) {
   EXPECT_FAIL(fpk_sim_add_bodies(sim, 0, 1, &x, NULL), FPK_ERR_STATE, "one or the other");
   CHECK(fpk_sim_run(sim, 5) == FPK_OK);
   EXPECT_FAIL(fpk_sim_set_kappa(sim, 1.0), FPK_ERR_STATE, "frozen");
+  EXPECT_FAIL(fpk_sim_set_volume_convention(sim, FPK_VOLUME_UNION), FPK_ERR_STATE, "frozen");
   EXPECT_FAIL(fpk_sim_add_sphere_type(sim, "b", 1.0, 1.0, 1.0, &t), FPK_ERR_STATE, "frozen");
   EXPECT_FAIL(fpk_sim_start(sim), FPK_ERR_STATE, "frozen");
   CHECK(fpk_sim_set_threads(sim, 2) == FPK_OK); /* allowed at any time */

@@ -1,6 +1,6 @@
 // <P2> of the cube edges while a run steps (SPEC section 6, analysis/cube_order.h): only for scenes that
-// have cubes, and only every `every` steps, because the director search costs about as much as a time step
-// of the paper's 125 cubes (1 to 2 ms) and must not slow every step.
+// have cubes, and only every `every` steps, because the director search costs about two time steps of the
+// paper's 125 cubes (1.5 ms against 0.8 ms, docs/sweeps.md) and must not slow every step.
 #pragma once
 
 #include <cstdint>
