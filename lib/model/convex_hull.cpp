@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <set>
 #include <string>
@@ -280,6 +281,90 @@ double halfspace_polytope_volume(const std::vector<HullPlane>& planes, const Vec
   return volume;
 }
 
+namespace {
+
+// Plane normals bucketed in a grid over [-1, 1]^3, for the planes whose normal is within a chord of a given one.
+class NormalGrid {
+ public:
+  explicit NormalGrid(const std::vector<HullPlane>& planes) {
+    g_ = static_cast<int>(std::sqrt(static_cast<double>(planes.size()) / 4.0));
+    g_ = std::max(1, std::min(g_, 64));
+    cells_.resize(static_cast<size_t>(g_) * g_ * g_);
+    for (size_t i = 0; i < planes.size(); ++i) cells_[index(planes[i].normal)].push_back(static_cast<int>(i));
+  }
+  double cell_size() const { return 2.0 / g_; }
+  // Every plane whose normal lies in a cell that meets the cube of half-side r around n.
+  template <class F>
+  void near(const Vec3& n, double r, F&& visit) const {
+    const int lo[3] = {cell(n.x - r), cell(n.y - r), cell(n.z - r)}, hi[3] = {cell(n.x + r), cell(n.y + r), cell(n.z + r)};
+    for (int i = lo[0]; i <= hi[0]; ++i)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int k = lo[2]; k <= hi[2]; ++k)
+          for (int p : cells_[(static_cast<size_t>(i) * g_ + j) * g_ + k]) visit(p);
+  }
+
+ private:
+  int cell(double x) const { return std::max(0, std::min(g_ - 1, static_cast<int>((x + 1.0) * 0.5 * g_))); }
+  size_t index(const Vec3& m) const { return (static_cast<size_t>(cell(m.x)) * g_ + cell(m.y)) * g_ + cell(m.z); }
+  int g_ = 1;
+  std::vector<std::vector<int>> cells_;
+};
+
+}  // namespace
+
+double halfspace_polytope_volume_pruned(const std::vector<HullPlane>& planes, const Vec3& c, double extent) {
+  const double big = 4.0 * extent + 1.0;
+  // A plane counts as leaving the polygon whole only with this much room, far above the rounding of the
+  // clip's own test, so a plane that is skipped would have been a no-op there too.
+  const double margin = 1e-9 * (extent + 1.0);
+  const size_t count = planes.size();
+  std::vector<double> h(count);
+  double h_min = std::numeric_limits<double>::infinity();
+  for (size_t g = 0; g < count; ++g) {
+    h[g] = planes[g].offset - dot(planes[g].normal, c);
+    if (!(h[g] > 0)) throw Error("offset hull: interior point is not inside a facet plane");
+    h_min = std::min(h_min, h[g]);
+  }
+  const NormalGrid grid(planes);
+  std::vector<size_t> visited(count, count);  // visited[g] == f: plane g already clipped face f
+  std::vector<int> ring;
+  std::vector<double> s, t;
+  double volume = 0.0;
+  for (size_t f = 0; f < count; ++f) {
+    const Vec3& n = planes[f].normal;
+    const Vec3 q0 = c + h[f] * n;
+    const Vec3 u = perpendicular(n), v = cross(n, u);
+    s = {-big, big, big, -big};
+    t = {-big, -big, big, big};
+    visited[f] = f;
+    // Rings of chord |m - n| <= chord (the angle a between m and n has |m - n| = 2 sin(a/2)).
+    for (double chord = 1.5 * grid.cell_size();; chord *= 2.0) {
+      const double reach = std::min(chord, 2.0);
+      ring.clear();
+      grid.near(n, reach, [&](int g) {
+        if (visited[g] != f && norm(planes[g].normal - n) <= reach) ring.push_back(g), visited[g] = f;
+      });
+      std::sort(ring.begin(), ring.end());  // a fixed order, so the same input gives the same bits
+      for (int g : ring) {
+        if (s.empty()) break;
+        const Vec3& m = planes[g].normal;
+        clip(s, t, dot(m, u), dot(m, v), planes[g].offset - dot(m, q0));
+      }
+      if (s.empty() || reach >= 2.0) break;
+      // Every plane not visited makes an angle a > a_k with n. For a point x = q0 + s u + t v of the polygon,
+      // the distance inside plane g is h_g - m . (x - c) >= h_g - cos(a) h_f - sin(a) W, W the polygon's
+      // largest in-plane radius; for a >= atan(W / h_f) this bound grows with a, so at a_k it bounds them all.
+      double w2 = 0.0;
+      for (size_t i = 0; i < s.size(); ++i) w2 = std::max(w2, s[i] * s[i] + t[i] * t[i]);
+      const double W = std::sqrt(w2), cos_a = 1.0 - 0.5 * reach * reach, sin_a = std::sqrt(std::max(0.0, 1.0 - cos_a * cos_a));
+      const bool past_turn = cos_a * W <= sin_a * h[f];  // a_k >= atan(W / h_f)
+      if (past_turn && h_min - cos_a * h[f] - sin_a * W > margin) break;
+    }
+    if (s.size() >= 3) volume += shoelace(s, t) * h[f] / 3.0;
+  }
+  return volume;
+}
+
 double offset_hull_volume(const std::vector<Vec3>& centres, const std::vector<double>& radii) {
   if (radii.size() != centres.size()) throw Error("offset hull: one radius per centre expected");
   for (double r : radii)
@@ -337,7 +422,7 @@ double offset_hull_volume(const std::vector<Vec3>& centres, const std::vector<do
     }
     f.offset += r_f;
   }
-  return halfspace_polytope_volume(planes, centroid, extent + r_max);
+  return halfspace_polytope_volume_pruned(planes, centroid, extent + r_max);
 }
 
 double offset_hull_volume(const std::vector<Vec3>& centres, double radius) {

@@ -40,7 +40,15 @@ double offset_hull_volume(const std::vector<Vec3>& centres, const std::vector<do
 double offset_hull_volume(const std::vector<Vec3>& centres, double radius);
 
 // Volume of the convex polytope {x : n_f . x <= h_f} that contains `interior` strictly inside
-// (face polygons by half-plane clipping, then the pyramid sum). Exposed for tests.
+// (face polygons by half-plane clipping, then the pyramid sum). Every face polygon is clipped by every
+// other plane, in index order: O(F^2). The reference for the pruned version below; exposed for tests.
 double halfspace_polytope_volume(const std::vector<HullPlane>& planes, const Vec3& interior, double extent);
+
+// The same volume (equal to rounding), with each face clipped only by the planes that can reach it: the
+// planes are visited in rings of growing angle between their normal and the face's (a grid over normals),
+// and the search stops as soon as a bound proves that every plane further out leaves the face polygon
+// whole. About O(F) planes in all for round hulls (many facets), never more work than the reference's.
+// extent bounds the distance of every vertex from interior. What offset_hull_volume uses.
+double halfspace_polytope_volume_pruned(const std::vector<HullPlane>& planes, const Vec3& interior, double extent);
 
 }  // namespace fpk
