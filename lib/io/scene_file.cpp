@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "io/error.h"
-#include "model/cluster_file.h"
 #include "math/det_math.h"
+#include "model/cluster_file.h"
 #include "model/initial_config.h"
 #include "model/random_start.h"
 #include "model/reduced_pressure.h"
