@@ -199,6 +199,10 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const Ba
   fpk::int128 virial = 0, energy = 0;
   double* min_r2 = ts.min_r2;
   double min_one = min_r2[0];
+  // A batch lists the pairs of one sphere i after another: i's share is summed in registers and added when
+  // i changes (integer sums: the same result; the fixed-point bound covers every partial sum).
+  uint32_t cur = m > 0 ? b.i[0] : 0;
+  int64_t sx = 0, sy = 0, sz = 0;
   for (size_t q = 0; q < m; ++q) {
     const uint32_t i = b.i[q], j = b.j[q];
     const int64_t qx = b.qx[q], qy = b.qy[q], qz = b.qz[q];
@@ -209,14 +213,26 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const Ba
       double& mc = min_r2[b.c[q]];
       mc = r2 < mc ? r2 : mc;
     }
-    f[3 * i + 0] += qx;
-    f[3 * i + 1] += qy;
-    f[3 * i + 2] += qz;
+    if (i != cur) {
+      f[3 * cur + 0] += sx;
+      f[3 * cur + 1] += sy;
+      f[3 * cur + 2] += sz;
+      cur = i;
+      sx = sy = sz = 0;
+    }
+    sx += qx;
+    sy += qy;
+    sz += qz;
     f[3 * j + 0] -= qx;
     f[3 * j + 1] -= qy;
     f[3 * j + 2] -= qz;
     virial += b.qw[q];
     if (kEnergy) energy += b.qe[q];
+  }
+  if (m > 0) {
+    f[3 * cur + 0] += sx;
+    f[3 * cur + 1] += sy;
+    f[3 * cur + 2] += sz;
   }
   if (kOneType) min_r2[0] = min_one;
   ts.virial += virial;

@@ -209,10 +209,14 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   };
   if (pool) pool->run(build_part);
   else build_part(0);
-  join_parts(n, parts, s);
+  // A sphere's neighbours all sit in the 27 cells around it (cells at least one list range wide): when 27 x
+  // the fullest cell is below the limit, no sphere can reach it and the exact count is skipped.
+  uint32_t fullest = 0;
+  for (size_t c = 0; cells > 0 && c + 1 < grid_.head.size(); ++c) fullest = std::max(fullest, grid_.head[c + 1] - grid_.head[c]);
+  join_parts(n, parts, s, cells > 0 && 27u * fullest < static_cast<uint32_t>(kMaxNeighboursPerSphere));
 }
 
-void VerletList::join_parts(size_t n, int parts, const SphereCoords& s) {
+void VerletList::join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded) {
   size_t total = 0;
   for (int t = 0; t < parts; ++t) total += part_used_[t];
   if (total >= (size_t{1} << 32))
@@ -225,6 +229,7 @@ void VerletList::join_parts(size_t n, int parts, const SphereCoords& s) {
     std::copy(part_neighbours_[t].begin(), part_neighbours_[t].begin() + part_used_[t], neighbours_.begin() + base);
     base += part_used_[t];
   }
+  if (degrees_bounded) return;
 
   std::vector<uint32_t> degree(n, 0);
   for (size_t i = 0; i < n; ++i) {
@@ -317,13 +322,27 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
   };
   if (pool) pool->run(build_part);
   else build_part(0);
-  join_parts(n, parts, s);
+  join_parts(n, parts, s, false);
 }
 
-bool VerletList::needs_rebuild(const SphereCoords& s, double box) const {
+bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* pool) const {
   if (ref_box_ == 0.0 || frac_x_.size() != s.count) return true;
-  const double max_ds2 = max_fraction_displacement2(s.x, s.y, s.z, frac_x_.data(), frac_y_.data(), frac_z_.data(),
-                                                    s.count, 1.0 / box);
+  // A maximum is exact: per-thread ranges give the same answer in any order.
+  const size_t n = s.count;
+  const double inv_box = 1.0 / box;
+  auto range_max = [&](size_t lo, size_t hi) {
+    return max_fraction_displacement2(s.x + lo, s.y + lo, s.z + lo, frac_x_.data() + lo, frac_y_.data() + lo,
+                                      frac_z_.data() + lo, hi - lo, inv_box);
+  };
+  double max_ds2 = 0.0;
+  if (!pool || pool->size() == 1) {
+    max_ds2 = range_max(0, n);
+  } else {
+    const int parts = pool->size();
+    std::vector<double> part_max(parts, 0.0);
+    pool->run([&](int t) { part_max[t] = range_max(n * t / parts, n * (t + 1) / parts); });
+    for (double m : part_max) max_ds2 = m > max_ds2 ? m : max_ds2;
+  }
   const double delta = ref_box_ * std::sqrt(max_ds2);
   const double shrink = ref_box_ / box - 1.0;
   return 2.0 * delta >= skin_ - max_cut_ * (shrink > 0.0 ? shrink : 0.0);

@@ -192,8 +192,11 @@ void guard_state(const System& s, const Params& p, double max_cut, ThreadPool* p
     bool any = false;
     for (size_t i = lo; i < hi; ++i) {
       const Body& b = s.bodies[i];
-      const double v[14] = {b.R.x, b.R.y, b.R.z, b.P.x, b.P.y, b.P.z, b.q.w, b.q.x, b.q.y, b.q.z, b.pi.w, b.pi.x, b.pi.y, b.pi.z};
+      const double v[6] = {b.R.x, b.R.y, b.R.z, b.P.x, b.P.y, b.P.z};
       for (double x : v) any |= !std::isfinite(x);
+      if (!s.templates[b.templ].rotates()) continue;  // q and pi stay as validated at the start
+      const double w[8] = {b.q.w, b.q.x, b.q.y, b.q.z, b.pi.w, b.pi.x, b.pi.y, b.pi.z};
+      for (double x : w) any |= !std::isfinite(x);
     }
     if (any) nonfinite.store(true);
   });

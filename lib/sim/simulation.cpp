@@ -239,20 +239,24 @@ void Simulation::rebuild_neighbours(double box) {
   std::vector<uint32_t> order;
   list_.spatial_order(coords(), box, order);
   const size_t n = order.size();
-  std::vector<double> tmp(n);
-  for (std::vector<double>* v : {&x_, &y_, &z_, &ox_, &oy_, &oz_, &vx_, &vy_, &vz_}) {
-    for (size_t k = 0; k < n; ++k) tmp[k] = (*v)[order[k]];
-    v->swap(tmp);
-  }
-  std::vector<int32_t> itmp(n);
-  for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_}) {
-    for (size_t k = 0; k < n; ++k) itmp[k] = (*v)[order[k]];
-    v->swap(itmp);
-  }
-  std::vector<uint32_t> ids(n);
-  for (size_t k = 0; k < n; ++k) ids[k] = slot_id_[order[k]];
-  slot_id_.swap(ids);
-  for (size_t k = 0; k < n; ++k) slot_of_[slot_id_[k]] = static_cast<uint32_t>(k);
+  auto permute = [&](auto& v, auto& tmp) {
+    tmp.resize(n);
+    parallel_ranges(pool_.get(), n, [&](size_t lo, size_t hi) {
+      for (size_t k = lo; k < hi; ++k) tmp[k] = v[order[k]];
+    });
+    v.swap(tmp);
+  };
+  std::vector<double> tmp;
+  for (std::vector<double>* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) permute(*v, tmp);
+  if (rigid_offsets_)  // otherwise every offset is zero
+    for (std::vector<double>* v : {&ox_, &oy_, &oz_}) permute(*v, tmp);
+  std::vector<int32_t> itmp;
+  for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_}) permute(*v, itmp);
+  std::vector<uint32_t> ids;
+  permute(slot_id_, ids);
+  parallel_ranges(pool_.get(), n, [&](size_t lo, size_t hi) {
+    for (size_t k = lo; k < hi; ++k) slot_of_[slot_id_[k]] = static_cast<uint32_t>(k);
+  });
   list_.build(coords(), box, pool_.get());
 }
 
@@ -268,7 +272,7 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
   update_spheres(s);
   times_.loads += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  if (list_.needs_rebuild(coords(), s.box)) rebuild_neighbours(s.box);
+  if (list_.needs_rebuild(coords(), s.box, pool_.get())) rebuild_neighbours(s.box);
   const SphereCoords coords = this->coords();
   times_.neighbour += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 #include <utility>
 
+#include "io/error.h"
 #include "model/initial_config.h"
 #include "neighbor/verlet_list.h"
+#include "parallel/thread_pool.h"
 
 namespace fpk {
 namespace {
@@ -145,6 +148,47 @@ TEST(VerletList, RebuildsWhenMotionOrBoxScalingMayExceedTheSkin) {
   // Shrinking the box by 1% with the spheres fixed in space moves them in fractional coordinates
   // and brings outside pairs closer: a rebuild is needed.
   EXPECT_TRUE(list.needs_rebuild(c.coords(), 12.0 * 0.99));
+  ThreadPool pool(3);  // the per-thread maxima give the same decisions
+  EXPECT_TRUE(list.needs_rebuild(c.coords(), 12.0 * 0.99, &pool));
+  EXPECT_FALSE(list.needs_rebuild(c.coords(), 12.0, &pool));
+  c.x[299] += 0.21;  // the last thread's range
+  EXPECT_TRUE(list.needs_rebuild(c.coords(), 12.0, &pool));
+}
+
+// The fixed-point bound of force/fixed_point.h needs fewer than kMaxNeighboursPerSphere neighbours per sphere;
+// the build skips the exact count only when the cell occupancies rule it out. One sphere with 8200 others on
+// a shell around it must be refused, whether its slots are in cell order or not.
+TEST(VerletList, RefusesASphereWithTooManyNeighbours) {
+  for (bool sorted : {false, true}) {
+    Cloud c;
+    const size_t n = 8201;
+    for (size_t k = 0; k < n; ++k) {
+      // the centre, then a Fibonacci shell of radius 1.2 (the list range is 1.3)
+      const double t = k == 0 ? 0.0 : (static_cast<double>(k) - 0.5) / (n - 1);
+      const double zc = 1.0 - 2.0 * t, rho = std::sqrt(std::max(0.0, 1.0 - zc * zc)), phi = 2.399963229728653 * k;
+      const double r = k == 0 ? 0.0 : 1.2;
+      c.x.push_back(10.0 + r * rho * std::cos(phi));
+      c.y.push_back(10.0 + r * rho * std::sin(phi));
+      c.z.push_back(10.0 + r * zc);
+      c.body.push_back(static_cast<int32_t>(k));
+      c.type.push_back(0);
+    }
+    VerletList list;
+    list.configure({1.0}, 1, 0.3);
+    if (sorted) {
+      std::vector<uint32_t> order;
+      list.spatial_order(c.coords(), 20.0, order);
+      Cloud s = c;
+      for (size_t k = 0; k < n; ++k) s.x[k] = c.x[order[k]], s.y[k] = c.y[order[k]], s.z[k] = c.z[order[k]];
+      c = s;
+    }
+    try {
+      list.build(c.coords(), 20.0);
+      FAIL() << "expected the neighbour limit to stop the build, sorted " << sorted;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("neighbours within r_c + skin"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
