@@ -302,6 +302,19 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
   const __m256i vi = _mm256_set1_epi32(static_cast<int>(i));
   const __m256i row = _mm256_set1_epi32(a.type[i] * a.ntypes);
   const double* cut2_base = &a.coeff[0].r_cut2;
+  // Locals, not b.* and a.*: the vector stores below may alias anything (may_alias types), so fields read
+  // through a reference would be reloaded after every store.
+  const double* const x = a.x;
+  const double* const y = a.y;
+  const double* const z = a.z;
+  const int32_t* const type = a.type;
+  uint32_t* const bi = b.i;
+  uint32_t* const bj = b.j;
+  uint32_t* const bc = b.c;
+  double* const bdx = b.dx;
+  double* const bdy = b.dy;
+  double* const bdz = b.dz;
+  double* const br2 = b.r2;
   auto nearest = [&](__m512d d) {
     const __m512d t = _mm512_add_pd(_mm512_mul_pd(d, inv_box), half);
     return _mm512_sub_pd(d, _mm512_mul_pd(box, _mm512_maskz_roundscale_pd(static_cast<__mmask8>(0xFF), t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)));
@@ -310,27 +323,27 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
     const __mmask8 live = count - k >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << (count - k)) - 1u);
     const __m256i j = _mm256_maskz_loadu_epi32(live, js + k);
     const __m512d zero = _mm512_setzero_pd();
-    const __m512d dx = nearest(_mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, live, j, a.x, 8)));
-    const __m512d dy = nearest(_mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, live, j, a.y, 8)));
-    const __m512d dz = nearest(_mm512_sub_pd(zi, _mm512_mask_i32gather_pd(zero, live, j, a.z, 8)));
+    const __m512d dx = nearest(_mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, live, j, x, 8)));
+    const __m512d dy = nearest(_mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, live, j, y, 8)));
+    const __m512d dz = nearest(_mm512_sub_pd(zi, _mm512_mask_i32gather_pd(zero, live, j, z, 8)));
     const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
     __mmask8 in;
     if (kOneType) {
       in = _mm512_mask_cmp_pd_mask(live, r2, cut2_one, _CMP_LT_OQ);
     } else {
-      const __m256i tj = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), live, j, a.type, 4);
+      const __m256i tj = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), live, j, type, 4);
       const __m256i c = _mm256_add_epi32(row, tj);
       const __m256i c_index = _mm256_mullo_epi32(c, _mm256_set1_epi32(kCoeffStride));
       const __m512d cut2 = _mm512_mask_i32gather_pd(zero, live, c_index, cut2_base, 8);
       in = _mm512_mask_cmp_pd_mask(live, r2, cut2, _CMP_LT_OQ);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.c + m), _mm256_maskz_compress_epi32(in, c));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(bc + m), _mm256_maskz_compress_epi32(in, c));
     }
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), vi);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_maskz_compress_epi32(in, j));
-    _mm512_storeu_pd(b.dx + m, _mm512_maskz_compress_pd(in, dx));
-    _mm512_storeu_pd(b.dy + m, _mm512_maskz_compress_pd(in, dy));
-    _mm512_storeu_pd(b.dz + m, _mm512_maskz_compress_pd(in, dz));
-    _mm512_storeu_pd(b.r2 + m, _mm512_maskz_compress_pd(in, r2));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bi + m), vi);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bj + m), _mm256_maskz_compress_epi32(in, j));
+    _mm512_storeu_pd(bdx + m, _mm512_maskz_compress_pd(in, dx));
+    _mm512_storeu_pd(bdy + m, _mm512_maskz_compress_pd(in, dy));
+    _mm512_storeu_pd(bdz + m, _mm512_maskz_compress_pd(in, dz));
+    _mm512_storeu_pd(br2 + m, _mm512_maskz_compress_pd(in, r2));
     m += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(in)));
   }
   return m;

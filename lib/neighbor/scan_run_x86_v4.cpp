@@ -16,6 +16,13 @@ size_t scan_run_x86_v4(const RunScan& r, size_t lo, size_t count, uint32_t* out)
   const __m512d cut2_one = _mm512_set1_pd(r.cut2[0]);
   const __m256i body_i = _mm256_set1_epi32(r.body_i);
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  // Locals, not r.*: the vector store may alias anything, so fields read through r would be reloaded.
+  const double* const fx = r.fx;
+  const double* const fy = r.fy;
+  const double* const fz = r.fz;
+  const int32_t* const body_of = r.body;
+  const int32_t* const type_of = r.type;
+  const double* const cut2_row = r.cut2;
   // d > 0.5 ? d - 1 : d, then d < -0.5 ? d + 1 : d (run_distances' nearest_image)
   auto nearest = [&](__m512d d) {
     d = _mm512_mask_sub_pd(d, _mm512_cmp_pd_mask(d, half, _CMP_GT_OQ), d, one);
@@ -25,17 +32,17 @@ size_t scan_run_x86_v4(const RunScan& r, size_t lo, size_t count, uint32_t* out)
   for (size_t k = 0; k < count; k += 8) {
     const size_t base = lo + k;
     const __mmask8 live = count - k >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << (count - k)) - 1u);
-    const __m512d dx = nearest(_mm512_sub_pd(sxi, _mm512_maskz_loadu_pd(live, r.fx + base)));
-    const __m512d dy = nearest(_mm512_sub_pd(syi, _mm512_maskz_loadu_pd(live, r.fy + base)));
-    const __m512d dz = nearest(_mm512_sub_pd(szi, _mm512_maskz_loadu_pd(live, r.fz + base)));
+    const __m512d dx = nearest(_mm512_sub_pd(sxi, _mm512_maskz_loadu_pd(live, fx + base)));
+    const __m512d dy = nearest(_mm512_sub_pd(syi, _mm512_maskz_loadu_pd(live, fy + base)));
+    const __m512d dz = nearest(_mm512_sub_pd(szi, _mm512_maskz_loadu_pd(live, fz + base)));
     const __m512d r2 =
         _mm512_mul_pd(_mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz)), box2);
-    const __m256i body = _mm256_maskz_loadu_epi32(live, r.body + base);
+    const __m256i body = _mm256_maskz_loadu_epi32(live, body_of + base);
     const __mmask8 other = _mm256_mask_cmpneq_epi32_mask(live, body, body_i);
     __m512d cut2 = cut2_one;
-    if (r.type) {
-      const __m256i type = _mm256_maskz_loadu_epi32(live, r.type + base);
-      cut2 = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), other, type, r.cut2, 8);
+    if (type_of) {
+      const __m256i type = _mm256_maskz_loadu_epi32(live, type_of + base);
+      cut2 = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), other, type, cut2_row, 8);
     }
     const __mmask8 in = _mm512_mask_cmp_pd_mask(other, r2, cut2, _CMP_LT_OQ);
     const __m256i slot = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(base)), lane);
