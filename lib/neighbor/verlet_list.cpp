@@ -12,6 +12,30 @@
 namespace fpk {
 
 namespace {
+// Wrapped fractional positions of all spheres, on the pool's threads; returns the first slot whose position is
+// not finite, or n.
+size_t wrap_all(const SphereCoords& s, double inv_box, double* fx, double* fy, double* fz, ThreadPool* pool) {
+  const size_t n = s.count;
+  const int parts = pool ? pool->size() : 1;
+  std::vector<size_t> first_bad(parts, n);
+  auto part = [&](int t) {
+    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
+    wrap_fractions(s.x + lo, hi - lo, inv_box, fx + lo);
+    wrap_fractions(s.y + lo, hi - lo, inv_box, fy + lo);
+    wrap_fractions(s.z + lo, hi - lo, inv_box, fz + lo);
+    for (size_t i = lo; i < hi; ++i)
+      if (!std::isfinite(fx[i] + fy[i] + fz[i])) {
+        first_bad[t] = i;
+        break;
+      }
+  };
+  if (pool && parts > 1) pool->run(part);
+  else part(0);
+  for (size_t b : first_bad)
+    if (b < n) return b;
+  return n;
+}
+
 // box^2 |minimum image of (s_i - s_j)|^2 for wrapped fractional positions (|difference| < 1 per coordinate).
 inline double fraction_distance2(double dx, double dy, double dz, double box2) {
   dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
@@ -63,21 +87,18 @@ void VerletList::fill_grid(const double* fx, const double* fy, const double* fz,
   for (size_t i = 0; i < n; ++i) g.sorted[fill[g.cell_of[i]]++] = static_cast<uint32_t>(i);
 }
 
-void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order) const {
+void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order,
+                               ThreadPool* pool) const {
   const size_t n = s.count;
   const double inv_box = 1.0 / box;
   CellGrid g;
   g.side = std::max(1, cells_per_side(box, n, max_cut_ + skin_));
   std::vector<double> fx(n), fy(n), fz(n);
-  wrap_fractions(s.x, n, inv_box, fx.data());
-  wrap_fractions(s.y, n, inv_box, fy.data());
-  wrap_fractions(s.z, n, inv_box, fz.data());
-  for (size_t i = 0; i < n; ++i)
-    if (!std::isfinite(fx[i] + fy[i] + fz[i])) {
-      order.resize(n);
-      for (size_t k = 0; k < n; ++k) order[k] = static_cast<uint32_t>(k);  // build() reports the sphere
-      return;
-    }
+  if (wrap_all(s, inv_box, fx.data(), fy.data(), fz.data(), pool) < n) {
+    order.resize(n);
+    for (size_t k = 0; k < n; ++k) order[k] = static_cast<uint32_t>(k);  // build() reports the sphere
+    return;
+  }
   fill_grid(fx.data(), fy.data(), fz.data(), n, g);
   order = g.sorted;
 }
@@ -88,13 +109,10 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   frac_x_.resize(n);
   frac_y_.resize(n);
   frac_z_.resize(n);
-  wrap_fractions(s.x, n, inv_box, frac_x_.data());
-  wrap_fractions(s.y, n, inv_box, frac_y_.data());
-  wrap_fractions(s.z, n, inv_box, frac_z_.data());
-  for (size_t i = 0; i < n; ++i)
-    if (!std::isfinite(frac_x_[i] + frac_y_[i] + frac_z_[i]))
-      throw Error("neighbour list: sphere " + std::to_string(s.id ? s.id[i] : i) +
-                  " has a non-finite position (box " + std::to_string(box) + ")");
+  const size_t bad = wrap_all(s, inv_box, frac_x_.data(), frac_y_.data(), frac_z_.data(), pool);
+  if (bad < n)
+    throw Error("neighbour list: sphere " + std::to_string(s.id ? s.id[bad] : bad) +
+                " has a non-finite position (box " + std::to_string(box) + ")");
   ref_box_ = box;
   ++builds_;
 
@@ -104,7 +122,8 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   // pair of types is searched over its own stencil from the rarer type's side (few big spheres each look at a
   // wide stencil of small ones, instead of many small spheres at a wide stencil of mostly empty cells).
   std::vector<size_t> per_type(ntypes_, 0);
-  for (size_t i = 0; i < n; ++i) ++per_type[s.type[i]];
+  if (ntypes_ == 1) per_type[0] = n;
+  else for (size_t i = 0; i < n; ++i) ++per_type[s.type[i]];
   double min_range = 0.0, max_range = 0.0;
   for (int a = 0; a < ntypes_; ++a)
     for (int b = 0; b < ntypes_; ++b) {
@@ -213,22 +232,23 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   // the fullest cell is below the limit, no sphere can reach it and the exact count is skipped.
   uint32_t fullest = 0;
   for (size_t c = 0; cells > 0 && c + 1 < grid_.head.size(); ++c) fullest = std::max(fullest, grid_.head[c + 1] - grid_.head[c]);
-  join_parts(n, parts, s, cells > 0 && 27u * fullest < static_cast<uint32_t>(kMaxNeighboursPerSphere));
+  join_parts(n, parts, s, cells > 0 && 27u * fullest < static_cast<uint32_t>(kMaxNeighboursPerSphere), pool);
 }
 
-void VerletList::join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded) {
-  size_t total = 0;
-  for (int t = 0; t < parts; ++t) total += part_used_[t];
+void VerletList::join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool) {
+  std::vector<size_t> base(parts + 1, 0);
+  for (int t = 0; t < parts; ++t) base[t + 1] = base[t] + part_used_[t];
+  const size_t total = base[parts];
   if (total >= (size_t{1} << 32))
     throw Error("neighbour list: " + std::to_string(total) + " pairs within r_c + skin exceed 2^32");
   neighbours_.resize(total);
-  size_t base = 0;
-  for (int t = 0; t < parts; ++t) {
+  auto place = [&](int t) {  // each part's offsets and pairs go to their place: the same list for any thread count
     const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
-    for (size_t i = lo; i < hi; ++i) offsets_[i + 1] += static_cast<uint32_t>(base);
-    std::copy(part_neighbours_[t].begin(), part_neighbours_[t].begin() + part_used_[t], neighbours_.begin() + base);
-    base += part_used_[t];
-  }
+    for (size_t i = lo; i < hi; ++i) offsets_[i + 1] += static_cast<uint32_t>(base[t]);
+    std::copy(part_neighbours_[t].begin(), part_neighbours_[t].begin() + part_used_[t], neighbours_.begin() + base[t]);
+  };
+  if (pool && parts > 1) pool->run(place);
+  else for (int t = 0; t < parts; ++t) place(t);
   if (degrees_bounded) return;
 
   std::vector<uint32_t> degree(n, 0);
@@ -322,7 +342,7 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
   };
   if (pool) pool->run(build_part);
   else build_part(0);
-  join_parts(n, parts, s, false);
+  join_parts(n, parts, s, false, pool);
 }
 
 bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* pool) const {

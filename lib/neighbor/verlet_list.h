@@ -40,7 +40,8 @@ class VerletList {
 
   void build(const SphereCoords& s, double box, ThreadPool* pool = nullptr);
   // The slots in cell order (stable within a cell): order[k] is the slot that should move to slot k.
-  void spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order) const;
+  void spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order,
+                     ThreadPool* pool = nullptr) const;
   bool needs_rebuild(const SphereCoords& s, double box, ThreadPool* pool = nullptr) const;
 
   // Pairs (i, neighbours[k]) for k in [offsets[i], offsets[i+1]), each pair once: neighbours[k] > i, except
@@ -69,7 +70,7 @@ class VerletList {
   int cells_per_side(double box, size_t n, double range) const;
   void build_by_class(const SphereCoords& s, double box, ThreadPool* pool, const std::vector<size_t>& per_type);
   // Concatenates the per-thread pieces; checks every sphere's neighbour count unless degrees_bounded.
-  void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded);
+  void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const;
 
   std::vector<uint32_t> offsets_, neighbours_;

@@ -237,7 +237,7 @@ void Simulation::rebuild_neighbours(double box) {
   // Sorting never changes a result (integer force sums, noise keyed by sphere id); it only puts the spheres
   // a pair loop visits together next to each other in memory.
   std::vector<uint32_t> order;
-  list_.spatial_order(coords(), box, order);
+  list_.spatial_order(coords(), box, order, pool_.get());
   const size_t n = order.size();
   auto permute = [&](auto& v, auto& tmp) {
     tmp.resize(n);
