@@ -53,6 +53,10 @@ typedef enum fpk_status {
 #define FPK_CUTOFF_PER_PAIR 1 /* r_c,ij = 2 d_ij */
 #define FPK_INTEGRATOR_NO_SQUISH 0 /* velocity Verlet with NO_SQUISH rotation (default) */
 #define FPK_INTEGRATOR_FINCHAM 1   /* the paper's leapfrog with Fincham's implicit quaternion step */
+/* Values for fpk_sim_set_compression (docs/scene-format.md, key `compression`). */
+#define FPK_COMPRESSION_OFF 0  /* the barostat targets p_eq from step 1 */
+#define FPK_COMPRESSION_AUTO 1 /* ramp the target when the start pressure is below p_eq / 10 (default) */
+#define FPK_COMPRESSION_RAMP 2 /* ramp the target whenever the start pressure is below p_eq */
 
 typedef struct fpk_sim fpk_sim; /* opaque */
 
@@ -113,6 +117,10 @@ FPK_API fpk_status fpk_sim_set_seed(fpk_sim* sim, uint64_t seed);        /* defa
 FPK_API fpk_status fpk_sim_set_cutoff(fpk_sim* sim, int32_t mode, double r_cut);
 FPK_API fpk_status fpk_sim_set_integrator(fpk_sim* sim, int32_t integrator);
 FPK_API fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin);          /* Verlet skin, default 0.3 */
+/* Compression protocol of constant-pressure runs: the barostat's target pressure rises geometrically from the
+ * start's pressure to p_eq over `steps` steps (0 = 20 tau_p / dt), decided at the first step. Default
+ * FPK_COMPRESSION_AUTO, 0. steps must be 0 for FPK_COMPRESSION_OFF, and 0..10^15. */
+FPK_API fpk_status fpk_sim_set_compression(fpk_sim* sim, int32_t mode, int64_t steps);
 /* 1..1024; allowed at any time. */
 FPK_API fpk_status fpk_sim_set_threads(fpk_sim* sim, int32_t threads);
 /* Validates the setup, draws the initial momenta, computes the first forces; the setup is then frozen. */

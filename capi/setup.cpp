@@ -295,6 +295,23 @@ fpk_status fpk_sim_set_integrator(fpk_sim* sim, int32_t integrator) {
   });
 }
 
+fpk_status fpk_sim_set_compression(fpk_sim* sim, int32_t mode, int64_t steps) {
+  FPK_ENTRY;
+  const char* fn = __func__;
+  return set_param(fn, sim, [&] {
+    if (mode != FPK_COMPRESSION_OFF && mode != FPK_COMPRESSION_AUTO && mode != FPK_COMPRESSION_RAMP)
+      return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'mode' must be FPK_COMPRESSION_OFF (0), FPK_COMPRESSION_AUTO (1) or FPK_COMPRESSION_RAMP (2), got " + std::to_string(mode));
+    if (steps < 0 || steps > 1000000000000000LL)
+      return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'steps' must be in 0..10^15 (0 = 20 tau_p / dt), got " + std::to_string(steps));
+    if (mode == FPK_COMPRESSION_OFF && steps != 0)
+      return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'steps' must be 0 with FPK_COMPRESSION_OFF, got " + std::to_string(steps));
+    return FPK_OK;
+  }, [&](fpk::Params& p) {
+    p.compression = static_cast<fpk::CompressionMode>(mode);
+    p.compression_steps = static_cast<uint64_t>(steps);
+  });
+}
+
 fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin) {
   FPK_ENTRY;
   return set_param(__func__, sim, [&] { return need_finite("fpk_sim_set_skin", skin, "skin", 0.0, false); },

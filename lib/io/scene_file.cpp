@@ -16,6 +16,7 @@
 #include "model/reduced_pressure.h"
 #include "model/shapes.h"
 #include "model/sizes.h"
+#include "sim/compression.h"
 #include "sim/guards.h"
 
 namespace fpk {
@@ -53,7 +54,7 @@ const std::set<std::string>& known_keys() {
   static const std::set<std::string> keys = {
       "units", "sphere_type", "body", "n", "n_pair", "kT", "temperature", "kappa", "dt", "ensemble",
       "p_star", "beta_p", "pressure", "tau_p", "cutoff", "skin", "integrator", "threads", "seed",
-      "lattice_spacing", "box", "orientations", "steps", "report_every", "volume"};
+      "lattice_spacing", "box", "orientations", "steps", "report_every", "volume", "compression"};
   return keys;
 }
 
@@ -273,6 +274,7 @@ class SceneReader {
     else if (k == "p_star" || k == "beta_p" || k == "pressure") pressure(l);
     else if (k == "ensemble") ensemble(l);
     else if (k == "integrator") integrator(l);
+    else if (k == "compression") compression(l);
     else if (k == "cutoff") cutoff(l);
     else if (k == "lattice_spacing" || k == "box") start_size(l);
     else if (k == "orientations") orientations(l);
@@ -326,6 +328,18 @@ class SceneReader {
     expect_word(l, l.value == "npt" || l.value == "nvt", "'npt' (constant pressure) or 'nvt' (constant volume)");
     ensemble_line_ = &l;
     sc_.params.constant_pressure = l.value == "npt";
+  }
+
+  // compression = off | auto | ramp [STEPS]: the barostat's target-pressure ramp (sim/compression.h).
+  void compression(const Line& l) {
+    const std::vector<std::string> w = words(l.value);
+    CompressionMode m = CompressionMode::Auto;
+    if (w.empty() || w.size() > 2 || !parse_compression_mode(w[0], m))
+      fail(l, "must be 'off', 'auto' or 'ramp', optionally followed by the ramp length in steps, got '" + l.value + "'");
+    if (m == CompressionMode::Off && w.size() == 2) fail(l, "'off' takes no ramp length, got '" + l.value + "'");
+    sc_.params.compression = m;
+    sc_.params.compression_steps =
+        w.size() == 2 ? static_cast<uint64_t>(integer(l, w[1], 1, 1000000000000000LL, "ramp length")) : 0;
   }
 
   void integrator(const Line& l) {

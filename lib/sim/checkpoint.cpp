@@ -1,6 +1,7 @@
 // Checkpoint file of a Simulation: everything needed to continue bit for bit
 // (scene, parameters, state, and the forces the next Verlet half kick uses).
-// Format version 1; the container (magic, version, length, checksum, atomic
+// Format version 2 (version 1 had no compression protocol: its mode and length after the parameters, the
+// plan after the last pressure); other versions are refused with a message. The container (magic, version, length, checksum, atomic
 // write) is io/binary_file.h.
 #include <cmath>
 
@@ -13,7 +14,7 @@ namespace fpk {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'P', 'K', 'C', 'K', 'P', 'T', '1'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;
 
 void put(BinaryWriter& w, const Vec3& v) {
   w.put_double(v.x);
@@ -67,6 +68,8 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put_i32(static_cast<int32_t>(p.cutoff_mode));
   w.put_i32(static_cast<int32_t>(p.integrator));
   w.put_i32(p.compute_energy ? 1 : 0);
+  w.put_i32(static_cast<int32_t>(p.compression));
+  w.put_u64(p.compression_steps);
 
   w.put_u64(sys_.types.size());
   for (const SphereType& t : sys_.types) {
@@ -107,6 +110,11 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put_double(loads_.virial);
   w.put_double(loads_.energy);
   w.put_double(last_pressure_);
+  const CompressionPlan& c = compression_;
+  w.put_i32(c.planned ? 1 : 0);
+  w.put_i32(c.ramp ? 1 : 0);
+  w.put_u64(c.steps);
+  for (double v : {c.p_start, c.p_from, c.p_to}) w.put_double(v);
   w.write_atomically(path, kMagic, kVersion);
 }
 
@@ -132,6 +140,11 @@ std::unique_ptr<Simulation> Simulation::load_checkpoint(const std::string& path,
   p.cutoff_mode = static_cast<CutoffMode>(cutoff_mode);
   p.integrator = static_cast<Integrator>(integrator);
   p.compute_energy = r.get_i32() != 0;
+  const int32_t compression = r.get_i32();
+  if (compression < 0 || compression > 2)
+    throw IoError("checkpoint '" + path + "': unknown compression mode " + std::to_string(compression));
+  p.compression = static_cast<CompressionMode>(compression);
+  p.compression_steps = r.get_u64();
   if (threads > 0) p.threads = threads;
 
   System s;
@@ -191,10 +204,21 @@ std::unique_ptr<Simulation> Simulation::load_checkpoint(const std::string& path,
   loads.virial = r.get_double();
   loads.energy = r.get_double();
   const double last_pressure = r.get_double();
+  CompressionPlan plan;
+  plan.planned = r.get_i32() != 0;
+  plan.ramp = r.get_i32() != 0;
+  plan.steps = r.get_u64();
+  plan.p_start = r.get_double();
+  plan.p_from = r.get_double();
+  plan.p_to = r.get_double();
   r.expect_end();
+  // A ramp must reach p_eq from a positive start: a corrupt-but-checksummed plan must not feed det_pow garbage.
+  if (plan.ramp && !(plan.steps > 0 && plan.p_from > 0.0 && std::isfinite(plan.p_from) && plan.p_to == p.pressure))
+    throw IoError("checkpoint '" + path + "': inconsistent compression plan");
   try {
     std::unique_ptr<Simulation> sim(new Simulation(std::move(s), std::move(p), &loads));
     sim->last_pressure_ = last_pressure;
+    sim->compression_ = plan;
     return sim;
   } catch (const Error& e) {
     throw IoError("checkpoint '" + path + "': " + e.what());

@@ -17,6 +17,14 @@ enum class CutoffMode : int32_t {
   PerPair = 1,  // r_c,ij = 2 d_ij
 };
 
+// Compression protocol of constant-pressure runs (sim/compression.h): how the barostat's target pressure
+// starts. Auto ramps it for starts far below p_eq (lattice starts).
+enum class CompressionMode : int32_t {
+  Off = 0,   // p_eq from step 1
+  Auto = 1,  // ramp when the start pressure is below kCompressionAutoBelow x p_eq (default)
+  Ramp = 2,  // ramp whenever the start pressure is below p_eq
+};
+
 // A per-pair override of the repulsion exponent n.
 struct ExponentOverride {
   int type_a = 0, type_b = 0, n = 12;
@@ -38,6 +46,8 @@ struct Params {
   double r_cut = 0.0;     // explicit global cutoff; 0 = automatic
   Integrator integrator = Integrator::NoSquishVerlet;
   bool compute_energy = false;  // potential energy is only summed when asked for
+  CompressionMode compression = CompressionMode::Auto;  // in the checkpoint
+  uint64_t compression_steps = 0;  // ramp length in steps; 0 = kCompressionDefaultTaus x tau_p / dt
   // Issue 7. Neither is in the checkpoint: a restored Simulation has both on (they never change the
   // trajectory of a run that finishes; the relaxation only ever runs before step 1).
   bool start_relaxation = true;  // relax an overlapping start before step 1 (sim/relaxation.h)

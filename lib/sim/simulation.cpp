@@ -78,6 +78,8 @@ void Simulation::validate() const {
   require(std::isfinite(p.skin) && p.skin >= 0.0, "parameter skin: must be finite and >= 0");
   require(p.threads >= 1 && p.threads <= 1024, "parameter threads: must be in 1..1024, got " + std::to_string(p.threads));
   require(std::isfinite(p.r_cut) && p.r_cut >= 0.0, "parameter r_cut: must be finite and >= 0 (0 = automatic)");
+  require(p.compression == CompressionMode::Off || p.compression == CompressionMode::Auto ||
+              p.compression == CompressionMode::Ramp, "parameter compression: unknown mode");
   if (p.constant_pressure) {
     require(std::isfinite(p.pressure) && p.pressure > 0.0, "parameter pressure: must be finite and > 0 at constant pressure");
     require(std::isfinite(p.tau_p) && p.tau_p > 0.0, "parameter tau_p: must be finite and > 0");
@@ -308,8 +310,9 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
 
 void Simulation::step() {
   if (sys_.step == 0 && (!relax_.examined || relax_pending_)) relax_start();
+  if (!compression_.planned) plan_compression_now();
   const auto t0 = std::chrono::steady_clock::now();
-  last_pressure_ = advance(sys_, par_, loads_, [this](const System& s, BodyLoads& l) { compute_loads(s, l); }, pool_.get());
+  last_pressure_ = advance(sys_, step_params(par_, compression_, sys_.step, step_par_), loads_, [this](const System& s, BodyLoads& l) { compute_loads(s, l); }, pool_.get());
   if (par_.guards && sys_.step % kGuardEvery == 0 && sys_.step > kGuardSettleSteps) {
     const auto tg = std::chrono::steady_clock::now();
     check_guards();

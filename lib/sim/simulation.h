@@ -15,6 +15,7 @@
 #include "model/system.h"
 #include "neighbor/verlet_list.h"
 #include "parallel/thread_pool.h"
+#include "sim/compression.h"
 #include "sim/guards.h"
 #include "sim/params.h"
 #include "sim/relaxation.h"
@@ -71,6 +72,11 @@ class Simulation {
   const RelaxationReport& start_relaxation() const { return relax_; }
   bool start_relaxation_pending() const { return relax_pending_; }
 
+  // The compression protocol (sim/compression.h): planned at the first step of a fresh run; this plans it
+  // now (after the start-up relaxation) if it is not yet, so that the CLI can report it before running.
+  const CompressionPlan& plan_compression_now();
+  const CompressionPlan& compression() const { return compression_; }
+
   // The closest pair of each type pair in the current neighbour list (what the time-step guard uses).
   ContactScan contact_scan() const;
   // fpk::recommended_dt for this simulation's system and parameters.
@@ -122,6 +128,8 @@ class Simulation {
   BodyLoads loads_;
   double last_pressure_ = 0.0;
   RelaxationReport relax_;
+  CompressionPlan compression_;  // sim/compression.cpp; in the checkpoint
+  Params step_par_;              // par_ with the ramped target pressure, while the ramp runs
   PhaseTimes times_;
   bool relax_pending_ = false;  // the start overlaps: loads are computed after the relaxation
 

@@ -63,6 +63,8 @@ int cmd_run(const std::vector<std::string>& args) {
   if (!opt.resume && !opt.initial_state.empty())
     std::printf("  initial state: bodies, box and eta from %s (step 0 of this run)\n", opt.initial_state.c_str());
   if (!opt.resume && sim->relax_start().ran) std::printf("%s\n", sim->start_relaxation().summary().c_str());
+  if (sc.params.constant_pressure)  // the protocol the barostat follows (planned now, or restored)
+    std::printf("  %s\n", sim->plan_compression_now().summary(sc.size_volume_mean / sc.params.kT).c_str());
   SummarySamples samples(plan.total_steps, plan.sample_every);
   RunOutputs outputs(plan, *sim, sc.size_volume_mean, sc.units);
   if (opt.resume) {

@@ -54,6 +54,10 @@ module fillerpack
   integer(c_int32_t), parameter, public :: FPK_CUTOFF_PER_PAIR = 1
   integer(c_int32_t), parameter, public :: FPK_INTEGRATOR_NO_SQUISH = 0
   integer(c_int32_t), parameter, public :: FPK_INTEGRATOR_FINCHAM = 1
+  ! ---- fpk_sim_set_compression modes ----
+  integer(c_int32_t), parameter, public :: FPK_COMPRESSION_OFF = 0
+  integer(c_int32_t), parameter, public :: FPK_COMPRESSION_AUTO = 1
+  integer(c_int32_t), parameter, public :: FPK_COMPRESSION_RAMP = 2
 
   public :: fpk_progress_fn
   public :: fpk_version, fpk_abi_version, fpk_last_error
@@ -64,6 +68,7 @@ module fillerpack
   public :: fpk_sim_set_temperature, fpk_sim_set_kappa, fpk_sim_set_pressure_star, fpk_sim_set_beta_pressure
   public :: fpk_sim_set_constant_volume, fpk_sim_set_timestep, fpk_sim_set_tau_p, fpk_sim_set_seed
   public :: fpk_sim_set_cutoff, fpk_sim_set_integrator, fpk_sim_set_skin, fpk_sim_set_threads, fpk_sim_start
+  public :: fpk_sim_set_compression
   public :: fpk_sim_run, fpk_sim_run_with_progress
   public :: fpk_sim_counts, fpk_sim_get_centres, fpk_sim_get_orientations, fpk_sim_get_momenta
   public :: fpk_sim_get_angular_momenta, fpk_sim_get_sphere_positions, fpk_sim_get_body_templates
@@ -321,6 +326,15 @@ module fillerpack
       integer(c_int32_t), value :: integrator
       integer(c_int) :: status
     end function fpk_sim_set_integrator
+
+    ! fpk_status fpk_sim_set_compression(fpk_sim* sim, int32_t mode, int64_t steps);   mode: FPK_COMPRESSION_*
+    function fpk_sim_set_compression(sim, mode, steps) bind(C, name="fpk_sim_set_compression") result(status)
+      import :: c_int, c_int32_t, c_int64_t, c_ptr
+      type(c_ptr), value :: sim
+      integer(c_int32_t), value :: mode
+      integer(c_int64_t), value :: steps
+      integer(c_int) :: status
+    end function fpk_sim_set_compression
 
     ! fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin);
     function fpk_sim_set_skin(sim, skin) bind(C, name="fpk_sim_set_skin") result(status)

@@ -35,6 +35,7 @@ __all__ = [
     "FPK_ABI_VERSION", "FPK_OK", "FPK_ERR_NULL", "FPK_ERR_INVALID", "FPK_ERR_IO", "FPK_ERR_NUMERIC",
     "FPK_ERR_BUFFER_SIZE", "FPK_ERR_STATE", "FPK_CANCELLED", "FPK_ERR_INTERNAL",
     "CUTOFF_GLOBAL", "CUTOFF_PER_PAIR", "INTEGRATOR_NO_SQUISH", "INTEGRATOR_FINCHAM",
+    "COMPRESSION_OFF", "COMPRESSION_AUTO", "COMPRESSION_RAMP",
     "FillerpackError", "FillerpackNullError", "FillerpackInvalidError", "FillerpackIOError",
     "FillerpackNumericError", "FillerpackBufferSizeError", "FillerpackStateError", "FillerpackCancelled",
     "Cancelled", "FillerpackInternalError", "FillerpackLibraryError",
@@ -58,6 +59,9 @@ CUTOFF_GLOBAL = 0
 CUTOFF_PER_PAIR = 1
 INTEGRATOR_NO_SQUISH = 0
 INTEGRATOR_FINCHAM = 1
+COMPRESSION_OFF = 0   # fpk_sim_set_compression modes
+COMPRESSION_AUTO = 1
+COMPRESSION_RAMP = 2
 
 _STATUS_NAMES = {
     FPK_OK: "FPK_OK", FPK_ERR_NULL: "FPK_ERR_NULL", FPK_ERR_INVALID: "FPK_ERR_INVALID",
@@ -190,6 +194,7 @@ _PROTOTYPES = {
     "fpk_sim_set_cutoff": (_STATUS, [_SIM, c_int32, c_double]),
     "fpk_sim_set_integrator": (_STATUS, [_SIM, c_int32]),
     "fpk_sim_set_skin": (_STATUS, [_SIM, c_double]),
+    "fpk_sim_set_compression": (_STATUS, [_SIM, c_int32, c_int64]),
     "fpk_sim_set_threads": (_STATUS, [_SIM, c_int32]),
     "fpk_sim_start": (_STATUS, [_SIM]),
     # running
@@ -436,6 +441,7 @@ def _shaped(buf, n, width):
 _CUTOFF_NAMES = {"global": CUTOFF_GLOBAL, "per_pair": CUTOFF_PER_PAIR, "per-pair": CUTOFF_PER_PAIR}
 _INTEGRATOR_NAMES = {"no_squish": INTEGRATOR_NO_SQUISH, "no-squish": INTEGRATOR_NO_SQUISH,
                      "fincham": INTEGRATOR_FINCHAM}
+_COMPRESSION_NAMES = {"off": COMPRESSION_OFF, "auto": COMPRESSION_AUTO, "ramp": COMPRESSION_RAMP}
 
 
 def _named(fn, name, value, names):
@@ -648,6 +654,13 @@ class Simulation:
         """INTEGRATOR_NO_SQUISH / 'no_squish' (default) or INTEGRATOR_FINCHAM / 'fincham'."""
         self._call("set_integrator", "fpk_sim_set_integrator",
                    _named("set_integrator", "integrator", integrator, _INTEGRATOR_NAMES))
+
+    def set_compression(self, mode, steps=0):
+        """COMPRESSION_AUTO / 'auto' (default), COMPRESSION_RAMP / 'ramp' or COMPRESSION_OFF / 'off'; steps is the
+        ramp length (0 = 20 tau_p / dt)."""
+        self._call("set_compression", "fpk_sim_set_compression",
+                   _named("set_compression", "mode", mode, _COMPRESSION_NAMES),
+                   _int("set_compression", "steps", steps, _I64))
 
     def set_skin(self, skin):
         self._call("set_skin", "fpk_sim_set_skin", _float("set_skin", "skin", skin))
