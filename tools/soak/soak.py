@@ -39,7 +39,7 @@ steps = {steps}
 report_every = {report}
 """
 
-COLUMNS = ("T_trans", "T_rot", "p*", "packing fraction")
+COLUMNS = ("T_trans", "T_rot", "p_star", "packing_fraction")  # thermo CSV column names
 PER = 100000  # the drift unit: per 10^5 steps
 
 
@@ -95,7 +95,8 @@ def run(a):
             f.write("segment_start_utc,resumed,exit_status,wall_s,VmHWM_KiB,ru_maxrss_KiB\n")
         f.write("%s,%d,%d,%.0f,%d,%d\n" % (time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(t0)), resuming, rc, wall,
                                            hwm, usage.ru_maxrss))
-    print("soak: fillerpack exited %d after %.0f s, peak memory %.1f MiB (VmHWM)" % (rc, wall, hwm / 1024.0))
+    print("soak: fillerpack exited %d after %.0f s, peak memory %.1f MiB (VmHWM %d KiB, ru_maxrss %d KiB)" %
+          (rc, wall, max(hwm, usage.ru_maxrss) / 1024.0, hwm, usage.ru_maxrss))
     if rc != 0:
         print("soak: not finished; the same command resumes from the last checkpoint")
         return rc
@@ -162,7 +163,8 @@ def analyze(a):
     if os.path.exists(mem):
         with open(mem) as f:
             f.readline()
-            peaks = [int(line.split(",")[4]) for line in f if line.count(",") == 5]
+            # VmHWM polled while it ran; ru_maxrss (the same peak, from the kernel at exit) covers short segments
+            peaks = [max(int(x) for x in line.split(",")[4:6]) for line in f if line.count(",") == 5]
         if peaks:
             out.append("  peak memory (VmHWM, largest of %d segments): %.1f MiB" % (len(peaks), max(peaks) / 1024.0))
     text = "\n".join(out)
