@@ -8,6 +8,7 @@
 
 #include "math/det_math.h"
 #include "model/sizes.h"
+#include "sim/compression.h"
 #include "neighbor/distance_kernels.h"
 #include "parallel/thread_pool.h"
 
@@ -42,7 +43,10 @@ std::string remedy(const System& s, const Params& p) {
     r += "?";
   }
   r += ")";
-  if (p.constant_pressure) r += ", a larger tau_p (now " + num(p.tau_p) + ")";
+  if (p.constant_pressure)
+    r += ", a larger tau_p (now " + num(p.tau_p) + "), a longer compression ramp ('compression = ramp STEPS'; now " +
+         compression_mode_name(p.compression) +
+         (p.compression_steps ? " " + std::to_string(p.compression_steps) : std::string()) + ")";
   return r + " or a start without overlaps (start-up relaxation on)";
 }
 

@@ -32,18 +32,21 @@ struct GuardError : Error {
 };
 
 constexpr uint64_t kGuardEvery = 10;
-// No temperature or time-step guard before this step: a start far from the target compresses violently
-// (the golden cube-sphere scene has omega dt up to 4.2 around step 27 and the integrator survives it).
+// No temperature or time-step guard before this step: the start-up relaxation of an overlapping start and a
+// dense start's first expansion swing the temperature (measured 0.13 to 2.7 T_eq before step 1000).
 constexpr uint64_t kGuardSettleSteps = 1000;
-// A runaway detector, not a thermostat check: the DPD thermostat cools a violent start slowly (the
-// cube-sphere test scene runs at T_rot = 33 T_eq at step 1000 and 17 T_eq at step 1400, then settles), while
-// an unstable integration heats by orders of magnitude within a few hundred steps.
-constexpr double kTemperatureHigh = 50.0;     // x T_eq
-constexpr double kTemperatureLow = 0.05;      // x T_eq
+// A runaway detector. With the compression protocol (sim/compression.h, on for lattice starts) every hard case
+// and test scene stays within 0.27 to 2.1 T_eq after step 1000 (docs/hard-cases.md), while an unstable
+// integration heats by orders of magnitude within a few hundred steps, and a lattice start compressed without
+// the ramp ('compression = off') runs at 10-90 T_eq and is stopped with the remedy. With 30 degrees of
+// freedom, an equilibrium sample lies outside 0.1 to 5 T_eq with probability below 1e-10 per check.
+constexpr double kTemperatureHigh = 5.0;      // x T_eq
+constexpr double kTemperatureLow = 0.1;       // x T_eq
 constexpr int kTemperatureMinDof = 30;        // fewer degrees of freedom: fluctuations too large to judge
 // Velocity Verlet's linear stability limit: beyond it the integration of the stiffest contact is unstable.
-// Measured peaks after settling: 0.43 (64 cubes, p* = 20, dt = 0.005; 1.0-1.4 at dt = 0.02 with T still
-// right), 1.26 (the hot cube-sphere test scene of tests/support/test_scenes.h, 2000 steps).
+// Not lowered with the compression protocol: at dt = 0.005 runs peak at 0.56 (hard cases), but the dt sweep
+// (docs/performance.md) has NO_SQUISH accurate at dt = 0.02-0.03 with peaks of 1.0-1.4 and more, and its first
+// unstable run at omega dt = 2.23; a lower limit would stop runs that are right.
 constexpr double kOmegaDtMax = 2.0;
 constexpr double kRecommendedOmegaDt = 0.1;   // recommended_dt: omega dt at the contact length
 constexpr double kRecommendedDampingDt = 0.1; // recommended_dt: (kappa / mu) dt

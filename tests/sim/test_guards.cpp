@@ -94,8 +94,11 @@ TEST(Guards, TemperatureAndTimeStepLimits) {
   System s = sc.system;
   s.step = 2000;
   EXPECT_NO_THROW(guard_periodic(s, sc.params, scan, coords, 1.1, 189, 0.0, 0));
-  EXPECT_THROW(guard_periodic(s, sc.params, scan, coords, 60.0, 189, 0.0, 0), GuardError);
-  EXPECT_THROW(guard_periodic(s, sc.params, scan, coords, 0.01, 189, 0.0, 0), GuardError);
+  // The window is 0.1 to 5 T_eq (kT = 1 here), for either temperature.
+  EXPECT_NO_THROW(guard_periodic(s, sc.params, scan, coords, 4.99, 189, 0.101, 189));
+  EXPECT_THROW(guard_periodic(s, sc.params, scan, coords, 5.01, 189, 0.0, 0), GuardError);
+  EXPECT_THROW(guard_periodic(s, sc.params, scan, coords, 1.0, 189, 5.01, 189), GuardError);
+  EXPECT_THROW(guard_periodic(s, sc.params, scan, coords, 0.099, 189, 0.0, 0), GuardError);
   EXPECT_NO_THROW(guard_periodic(s, sc.params, scan, coords, 60.0, 20, 0.0, 0));  // too few dof to judge
   s.step = 900;  // before the settling step nothing is judged
   EXPECT_NO_THROW(guard_periodic(s, sc.params, scan, coords, 60.0, 189, 0.0, 0));
@@ -115,6 +118,36 @@ TEST(Guards, TemperatureAndTimeStepLimits) {
     EXPECT_NE(m.find("omega dt"), std::string::npos) << m;
     EXPECT_NE(m.find("smaller dt"), std::string::npos) << m;
   }
+}
+
+// 27 cubes from the 2l lattice straight to p* = 20 without the compression ramp run at about 30 T_eq after
+// step 1000 (docs/hard-cases.md): the temperature guard stops them and names the ramp as a remedy; with the
+// default protocol the same scene passes the guards.
+TEST(Guards, LatticeCompressionWithoutTheRampIsStopped) {
+  const std::string scene = R"(
+n = 12
+sphere_type = s 1 1 1
+body = cube 3 hollow s 27
+orientations = random
+ensemble = npt
+p_star = 20
+tau_p = 5
+seed = 712
+)";
+  Scene off = parse_scene(scene + "compression = off\n", "off");
+  Simulation a(off.system, off.params);
+  try {
+    a.run(1500);
+    FAIL() << "expected a GuardError";
+  } catch (const GuardError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("temperature"), std::string::npos) << m;
+    EXPECT_NE(m.find("x T_eq (allowed 0.1 to 5 x T_eq"), std::string::npos) << m;
+    EXPECT_NE(m.find("'compression = ramp STEPS'; now off"), std::string::npos) << m;
+  }
+  Scene ramp = parse_scene(scene, "auto");
+  Simulation b(ramp.system, ramp.params);
+  EXPECT_NO_THROW(b.run(1500));
 }
 
 TEST(StartRelaxation, LatticeStartsDoNotTrigger) {

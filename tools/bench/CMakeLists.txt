@@ -8,6 +8,9 @@ add_executable(fillerpack_bench
   bench_report.cpp
   peak_memory.cpp)
 target_link_libraries(fillerpack_bench PRIVATE fillerpack_core)
+# How close a scene comes to the guard thresholds (docs/hard-cases.md).
+add_executable(fillerpack_guard_margins guard_margins.cpp)
+target_link_libraries(fillerpack_guard_margins PRIVATE fillerpack_core)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
