@@ -58,6 +58,11 @@ static void bad_values(void) {
   EXPECT_FAIL(fpk_sim_set_cutoff(sim, 7, 0.0), FPK_ERR_INVALID, "'mode'");
   EXPECT_FAIL(fpk_sim_set_cutoff(sim, FPK_CUTOFF_PER_PAIR, 2.0), FPK_ERR_INVALID, "'r_cut'");
   EXPECT_FAIL(fpk_sim_set_integrator(sim, 9), FPK_ERR_INVALID, "'integrator'");
+  EXPECT_FAIL(fpk_sim_set_compression(sim, 3, 0), FPK_ERR_INVALID, "'mode'");
+  EXPECT_FAIL(fpk_sim_set_compression(sim, FPK_COMPRESSION_RAMP, -1), FPK_ERR_INVALID, "'steps'");
+  EXPECT_FAIL(fpk_sim_set_compression(sim, FPK_COMPRESSION_OFF, 500), FPK_ERR_INVALID, "'steps'");
+  CHECK(fpk_sim_set_compression(sim, FPK_COMPRESSION_RAMP, 500) == FPK_OK);
+  CHECK(fpk_sim_set_compression(sim, FPK_COMPRESSION_AUTO, 0) == FPK_OK);
   EXPECT_FAIL(fpk_sim_set_box(sim, -1.0), FPK_ERR_INVALID, "'side'");
   EXPECT_FAIL(fpk_sim_add_sphere_type(sim, "a", 1.0, NAN, 1.0, &t), FPK_ERR_INVALID, "'epsilon'");
   EXPECT_FAIL(fpk_sim_add_sphere_template(sim, 0, &t), FPK_ERR_INVALID, "'type'");

@@ -199,7 +199,7 @@ static void setup_call(void) {
   fpk_sim* sim = any_handle();
   int32_t out = -7;
   int32_t* outp = below(6) == 0 ? NULL : &out;
-  switch (below(19)) {
+  switch (below(20)) {
     case 0: {
       static const char* names[] = {"a", "b", "", "with space", "s"};
       CALL(fpk_sim_add_sphere_type(sim, below(8) == 0 ? NULL : names[below(5)], mostly_sane(1.0), mostly_sane(1.0),
@@ -262,6 +262,8 @@ static void setup_call(void) {
     case 15: CALL(fpk_sim_set_seed(sim, below(2) ? next_u64() : (uint64_t)below(3))); break;
     case 16: CALL(fpk_sim_set_cutoff(sim, below(3) ? below(2) : any_i32(), below(2) ? 0.0 : any_double())); break;
     case 17: CALL(fpk_sim_set_integrator(sim, below(3) ? below(2) : any_i32())); break;
+    case 18: CALL(fpk_sim_set_compression(sim, below(3) ? below(3) : any_i32(), below(3) ? below(3) * 1000 : any_count()));
+      break;
     default: CALL(fpk_sim_set_skin(sim, mostly_sane(0.3))); break;
   }
   if (outp && out != -7 && out < 0) fail_at("an index output is negative", FPK_OK);
