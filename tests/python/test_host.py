@@ -338,6 +338,18 @@ class TestMisuse(unittest.TestCase):
             self.assertIn("kappa", str(cm.exception))
             self.assertIsInstance(cm.exception, ValueError)
 
+    def test_compression_arguments(self):
+        with Simulation() as sim:
+            with self.assertRaises(FillerpackInvalidError) as cm:
+                sim.set_compression(fillerpack.COMPRESSION_OFF, 100)
+            self.assertIn("'steps'", cm.exception.message)
+            with self.assertRaises(FillerpackInvalidError) as cm:
+                sim.set_compression(7)
+            self.assertIn("'mode'", cm.exception.message)
+            with self.assertRaises(FillerpackInvalidError) as cm:
+                sim.set_compression("slowly")
+            self.assertIn("mode 'slowly' is not one of auto, off, ramp", cm.exception.message)
+
     def test_setup_after_start(self):
         with hosts() as sim:
             sim.start()
@@ -469,6 +481,8 @@ class TestCustomSetup(unittest.TestCase):
             sim.set_cutoff(fillerpack.CUTOFF_GLOBAL, 2.5)
             sim.set_integrator("fincham")
             sim.set_integrator(fillerpack.INTEGRATOR_NO_SQUISH)
+            sim.set_compression("ramp", 500)
+            sim.set_compression(fillerpack.COMPRESSION_AUTO)
             sim.set_skin(0.4)
             sim.set_threads(2)
             sim.start()
