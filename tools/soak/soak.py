@@ -16,9 +16,11 @@ written to DIR/drift.txt.
 
 Drift: the thermo CSV's rows (instantaneous values every --thermo-every steps) are cut into blocks of
 --block steps after the first --skip steps (the compression from the lattice and its equilibration); the
-block means are fitted by least squares against the block centres, slope b per 10^5 steps, and its standard
-error is the residual scatter of the block means, s / sqrt(sum (t_k - t_mean)^2) (blocks long against the
-correlation time are independent; at least 3 blocks are needed). Standard library only."""
+block means are fitted by least squares against the block centres, slope b per 10^5 steps. Its error bar is the
+larger of two estimates: from the residual scatter of the block means, s / sqrt(sum (t_k - t_mean)^2), and from
+each block mean's own error (the scatter of its 10 sub-block means / sqrt(10)), sigma / sqrt(sum (t_k -
+t_mean)^2) with sigma the rms of those errors (the first needs many blocks to be reliable, the second assumes
+sub-blocks longer than the correlation time; at least 3 blocks are needed). Standard library only."""
 import argparse, math, os, signal, subprocess, sys, time
 
 SCENE = """# Soak test (tools/soak/soak.py): {cubes} of the paper's 26-sphere cubes at p* = {p_star}, started on the
@@ -117,13 +119,25 @@ def read_thermo(path):
     return rows
 
 
-def fit(ts, ms):
+def fit(ts, ms, errs):
+    """Least-squares line through the block means; the slope's error bar (see the top of this file)."""
     k = len(ts)
     tm, mm = sum(ts) / k, sum(ms) / k
     sxx = sum((t - tm) ** 2 for t in ts)
     b = sum((t - tm) * (m - mm) for t, m in zip(ts, ms)) / sxx
     resid = sum((m - mm - b * (t - tm)) ** 2 for t, m in zip(ts, ms))
-    return mm, b, math.sqrt(resid / (k - 2) / sxx)
+    from_scatter = math.sqrt(resid / (k - 2) / sxx)
+    from_blocks = math.sqrt(sum(e * e for e in errs) / k / sxx)
+    return mm, b, max(from_scatter, from_blocks)
+
+
+def block_error(values, parts=10):
+    n = len(values) // parts
+    if n < 1:
+        return 0.0
+    means = [sum(values[j * n:(j + 1) * n]) / n for j in range(parts)]
+    m = sum(means) / parts
+    return math.sqrt(sum((x - m) ** 2 for x in means) / (parts * (parts - 1)))
 
 
 def analyze(a):
@@ -141,6 +155,7 @@ def analyze(a):
     else:
         sums = [[0.0] * len(COLUMNS) for _ in range(nblocks)]
         counts = [0] * nblocks
+        values = [[[] for _ in COLUMNS] for _ in range(nblocks)]
         for r in rows:
             k = int((r[0] - a.skip - 1) // a.block)  # a row at step s averages the steps before it
             if r[0] <= a.skip or k >= nblocks:
@@ -148,10 +163,11 @@ def analyze(a):
             counts[k] += 1
             for c in range(len(COLUMNS)):
                 sums[k][c] += r[1 + c]
+                values[k][c].append(r[1 + c])
         centres = [(a.skip + (k + 0.5) * a.block) / PER for k in range(nblocks)]
         for c, name in enumerate(COLUMNS):
             means = [sums[k][c] / counts[k] for k in range(nblocks)]
-            mean, slope, err = fit(centres, means)
+            mean, slope, err = fit(centres, means, [block_error(values[k][c]) for k in range(nblocks)])
             out.append("  %-16s mean %.5g, drift %+.3g +- %.2g per 10^5 steps (%.2f error bars; %+.2g%% +- %.2g%%)"
                        % (name, mean, slope, err, abs(slope) / err if err > 0 else float("inf"),
                           100 * slope / mean, 100 * err / mean))
