@@ -29,6 +29,10 @@ if(FPK_BUILD_TESTS)
            COMMAND fillerpack_bench ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene --warmup 10 --steps 50 --threads 2)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 60
                        PASS_REGULAR_EXPRESSION "speed +[0-9.]+ steps/s, [0-9.e+]+ sphere-steps/s")
+  add_test(NAME guard_margins_smoke
+           COMMAND fillerpack_guard_margins ${PROJECT_SOURCE_DIR}/tests/hard/box_barely.scene 1100)
+  set_tests_properties(guard_margins_smoke PROPERTIES TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "after step 1000: omega dt [0-9.e+-]+\\.\\.[0-9.e+-]+ \\(max at step [0-9]+\\); T_trans/T_eq [0-9.]+")
   add_test(NAME bench_bad_option_is_reported COMMAND fillerpack_bench ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene --steps 0)
   set_tests_properties(bench_bad_option_is_reported PROPERTIES TIMEOUT 60
                        PASS_REGULAR_EXPRESSION "option --steps: '0' is not a whole number in 1\\.\\.")

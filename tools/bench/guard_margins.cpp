@@ -41,12 +41,18 @@ int main(int argc, char** argv) {
   }
   try {
     fpk::Scene sc = fpk::load_scene_file(argv[1]);
-    const uint64_t steps = std::strtoull(argv[2], nullptr, 10);
+    char* end = nullptr;
+    const uint64_t steps = std::strtoull(argv[2], &end, 10);
+    if (!(*argv[2] >= '1' && *argv[2] <= '9') || *end != '\0')
+      throw fpk::Error(std::string("STEPS: expected a whole number >= 1, got '") + argv[2] + "'");
     for (int a = 3; a + 1 < argc; a += 2) {
       if (std::string(argv[a]) != "--compression") throw fpk::Error(std::string("unknown option ") + argv[a]);
       std::string v = argv[a + 1];
       const size_t colon = v.find(':');
-      if (colon != std::string::npos) sc.params.compression_steps = std::strtoull(v.c_str() + colon + 1, nullptr, 10);
+      if (colon != std::string::npos) {
+        sc.params.compression_steps = std::strtoull(v.c_str() + colon + 1, &end, 10);
+        if (sc.params.compression_steps == 0 || *end != '\0') throw fpk::Error("--compression: bad ramp length in " + v);
+      }
       if (!fpk::parse_compression_mode(v.substr(0, colon), sc.params.compression))
         throw fpk::Error("--compression: off, auto or ramp[:STEPS], got " + v);
     }
