@@ -55,6 +55,10 @@ typedef enum fpk_status {
 #define FPK_INTEGRATOR_FINCHAM 1   /* the paper's leapfrog with Fincham's implicit quaternion step */
 #define FPK_VOLUME_HULL 0  /* particle volume: the offset hull of SPEC section 3 (l^3 for a cube; the default) */
 #define FPK_VOLUME_UNION 1 /* particle volume: the union of the spheres (docs/shapes.md) */
+/* Values for fpk_sim_set_compression (docs/scene-format.md, key `compression`). */
+#define FPK_COMPRESSION_OFF 0  /* the barostat targets p_eq from step 1 */
+#define FPK_COMPRESSION_AUTO 1 /* ramp the target when the start pressure is below p_eq / 10 (default) */
+#define FPK_COMPRESSION_RAMP 2 /* ramp the target whenever the start pressure is below p_eq */
 
 typedef struct fpk_sim fpk_sim; /* opaque */
 
@@ -120,6 +124,10 @@ FPK_API fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin);          /* Verl
  * shaped bodies, the size volumes of p*. Free spheres are pi d^3 / 6 either way; fpk_sim_add_template keeps the
  * particle_volume it is given. Setup only; applies to every template, whenever added. */
 FPK_API fpk_status fpk_sim_set_volume_convention(fpk_sim* sim, int32_t convention);
+/* Compression protocol of constant-pressure runs: the barostat's target pressure rises geometrically from the
+ * start's pressure to p_eq over `steps` steps (0 = 20 tau_p / dt), decided at the first step. Default
+ * FPK_COMPRESSION_AUTO, 0. steps must be 0 for FPK_COMPRESSION_OFF, and 0..10^15. */
+FPK_API fpk_status fpk_sim_set_compression(fpk_sim* sim, int32_t mode, int64_t steps);
 /* 1..1024; allowed at any time. */
 FPK_API fpk_status fpk_sim_set_threads(fpk_sim* sim, int32_t threads);
 /* Validates the setup, draws the initial momenta, computes the first forces; the setup is then frozen. */
