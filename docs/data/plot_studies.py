@@ -71,7 +71,7 @@ def series(sweep_dir, param, out):
     a1.set_title("time series (shaded: first half, discarded as equilibration)")
     a1.legend(fontsize=7, ncol=3)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    fig.savefig(out, dpi=95)
 
 
 def study1(path, out):
@@ -92,7 +92,7 @@ def study1(path, out):
     a2.set_xlabel("p* [1]")
     a2.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    fig.savefig(out, dpi=95)
 
 
 def study2(path, s1, pure, out):
@@ -121,7 +121,7 @@ def study2(path, s1, pure, out):
     a2.set_xlabel("d/l [1]")
     a2.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    fig.savefig(out, dpi=95)
 
 
 if __name__ == "__main__":
