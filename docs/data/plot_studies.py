@@ -3,8 +3,9 @@
 
 usage (from the repository root, after the runs of docs/studies.md):
   /usr/bin/python3 docs/data/plot_studies.py series  SWEEP_DIR PARAM OUT.png   # xi(t), <P2>(t) of every point
-  /usr/bin/python3 docs/data/plot_studies.py study2  STUDY2_CSV STUDY1_CSV PURE_CSV OUT.png
+  /usr/bin/python3 docs/data/plot_studies.py study2  STUDY2_CSV STUDY1_CSV PURE_CSV|- OUT.png [MORE_CSV...]
   /usr/bin/python3 docs/data/plot_studies.py study1  STUDY1_CSV OUT.png   # xi and <P2> (with P4) against p*
+  /usr/bin/python3 docs/data/plot_studies.py rdf2    EARLY_rdf.csv LATE_rdf.csv OUT.png  # study 3, both RDFs
 Reads the sweep tables (sweep.csv) and the points' run.thermo.csv. Needs python3-matplotlib.
 """
 import csv
@@ -95,20 +96,28 @@ def study1(path, out):
     fig.savefig(out, dpi=95)
 
 
-def study2(path, s1, pure, out):
+def study2(path, s1, pure, out, more=()):
     t = table(path)
+    x = col(t, "d/l")
+    for extra in more:  # further tables of the same columns (a point rerun with other settings)
+        te = table(extra)
+        for h in t[0]:
+            t[1][h] += te[1].get(h, [float("nan")] * len(te[1][te[0][0]]))
+    order = sorted(range(len(x)), key=lambda i: x[i])
+    t = (t[0], {h: [v[i] for i in order] for h, v in t[1].items()})
     x = col(t, "d/l")
     t1 = table(s1)
     i20 = [i for i, v in enumerate(col(t1, "p_star")) if v == 20.0][0]
-    tp = table(pure)
+    tp = table(pure) if pure != "-" else None
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
     a1.errorbar(x, col(t, "xi"), yerr=col(t, "xi_err"), fmt="o-", ms=4, capsize=3, label="125 cubes + 125 spheres")
     xc, ec = col(t1, "xi")[i20], col(t1, "xi_err")[i20]
-    xs, es = col(tp, "xi")[0], col(tp, "xi_err")[0]
     a1.axhspan(xc - ec, xc + ec, color="C1", alpha=0.3)
     a1.axhline(xc, color="C1", ls="--", label="pure cubes (study 1, p* = 20): %.4f" % xc)
-    a1.axhspan(xs - es, xs + es, color="C2", alpha=0.3)
-    a1.axhline(xs, color="C2", ls=":", label="pure spheres (p* = 20): %.4f" % xs)
+    if tp:
+        xs, es = col(tp, "xi")[0], col(tp, "xi_err")[0]
+        a1.axhspan(xs - es, xs + es, color="C2", alpha=0.3)
+        a1.axhline(xs, color="C2", ls=":", label="pure spheres (p* = 20): %.4f" % xs)
     a1.set_ylabel("packing fraction xi [1]")
     a1.set_title("equal numbers of cubes and spheres, p* = 20")
     a1.legend(fontsize=8)
@@ -124,13 +133,35 @@ def study2(path, s1, pure, out):
     fig.savefig(out, dpi=95)
 
 
+def rdf2(early, late, out):
+    fig, ax = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    te, tl = table(early), table(late)
+    pairs = [h[len("g "):-len(" [1]")] for h in te[0] if h.startswith("g ")]
+    for a, p in zip(ax, pairs):
+        for t, ls, lab in ((te, "--", "early (steps 5000-15000)"), (tl, "-", "late (steps 31000-60000)")):
+            r, g, e = t[1][t[0][0]], col(t, "g " + p), col(t, "g_err " + p)
+            (line,) = a.plot(r, g, ls=ls, label=lab)
+            a.fill_between(r, [x - (y if math.isfinite(y) else 0) for x, y in zip(g, e)],
+                           [x + (y if math.isfinite(y) else 0) for x, y in zip(g, e)], color=line.get_color(),
+                           alpha=0.25, lw=0)
+        a.axhline(1, color="grey", lw=0.8)
+        a.set_ylabel("g(r) " + p)
+        a.legend(fontsize=8)
+    ax[0].set_title("RDFs of body centres, 216 cubes + 216 spheres, d/l = 1.25, p* = 20")
+    ax[-1].set_xlabel("r [l]")
+    fig.tight_layout()
+    fig.savefig(out, dpi=95)
+
+
 if __name__ == "__main__":
     a = sys.argv[1:]
     if a[0] == "series":
         series(a[1], a[2], a[3])
     elif a[0] == "study1":
         study1(a[1], a[2])
+    elif a[0] == "rdf2":
+        rdf2(a[1], a[2], a[3])
     elif a[0] == "study2":
-        study2(a[1], a[2], a[3], a[4])
+        study2(a[1], a[2], a[3], a[4], a[5:])
     else:
         sys.exit(__doc__)
