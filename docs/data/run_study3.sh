@@ -4,11 +4,11 @@
 # Runs the demixing scene (216 cubes + 216 spheres, d/l = 1.25, p* = 20) with a trajectory frame every 1000
 # steps, then analyses the early frames (steps 5000..15000, after the compression) and the late ones (the
 # second half, steps 31000..60000) with fillerpack analyze, at the RDFs' own first minima and at one common
-# contact distance RC (default 6.0 l, about the cube-sphere first minimum), and plots both RDFs.
+# contact distance RC (default 5.2 l, between the like and unlike first minima of study 2 at d/l = 1.25: 4.9 to 5.4 l), and plots both RDFs.
 set -e
 FPK=${FPK:-build/tools/fillerpack}
 OUT=${1:-build/studies}/study3
-RC=${RC:-6.0}
+RC=${RC:-5.2}
 S=docs/data/study3_demixing.scene
 mkdir -p "$OUT"
 if [ ! -f "$OUT/run.done" ]; then
@@ -26,3 +26,4 @@ nice -n 19 "$FPK" analyze $S "$OUT/early.xyz" --skip 5 --rmax $RMAX --contact $R
 nice -n 19 "$FPK" analyze $S "$OUT/run.xyz" --skip 31 --rmax $RMAX --contact $RC --out "$OUT/late_rc" > "$OUT/late_rc.txt"
 /usr/bin/python3 tools/plot/plot_analysis.py "$OUT/early"
 /usr/bin/python3 tools/plot/plot_analysis.py "$OUT/late"
+/usr/bin/python3 docs/data/plot_studies.py rdf2 "$OUT/early_rdf.csv" "$OUT/late_rdf.csv" "$OUT/rdf_early_late.png"
