@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/error.h"
+#include "io/text_words.h"
 #include "math/det_math.h"
 #include "model/cluster_file.h"
 #include "model/initial_config.h"
@@ -64,20 +65,6 @@ const std::set<std::string>& known_keys() {
 }
 
 bool repeatable(const std::string& key) { return key == "sphere_type" || key == "body" || key == "n_pair"; }
-
-std::string trim(const std::string& s) {
-  const size_t b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-std::vector<std::string> words(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<std::string> w;
-  std::string s;
-  while (in >> s) w.push_back(s);
-  return w;
-}
 
 // Levenshtein distance, for "did you mean" hints on misspelt keys.
 size_t edit_distance(const std::string& a, const std::string& b) {

@@ -33,6 +33,21 @@ Cloud random_cloud(size_t n, double box, uint64_t seed) {
   return c;
 }
 
+// The cloud with its slots in cell order, as the simulation keeps them (VerletList::spatial_order).
+Cloud in_cell_order(const Cloud& c, const VerletList& list, double box) {
+  std::vector<uint32_t> order;
+  list.spatial_order(c.coords(), box, order);
+  Cloud s;
+  for (uint32_t k : order) {
+    s.x.push_back(c.x[k]);
+    s.y.push_back(c.y[k]);
+    s.z.push_back(c.z[k]);
+    s.body.push_back(c.body[k]);
+    s.type.push_back(c.type[k]);
+  }
+  return s;
+}
+
 std::set<std::pair<uint32_t, uint32_t>> brute_force(const Cloud& c, double box, const std::vector<double>& cut, double skin) {
   std::set<std::pair<uint32_t, uint32_t>> pairs;
   for (size_t i = 0; i < c.x.size(); ++i)
@@ -78,16 +93,7 @@ TEST(VerletList, CellOrderedRunsFindExactlyTheBruteForcePairs) {
     if (ntypes == 1) std::fill(c.type.begin(), c.type.end(), 0);
     VerletList list;
     list.configure(cut, ntypes, 0.3);
-    std::vector<uint32_t> order;
-    list.spatial_order(c.coords(), box, order);
-    Cloud sorted;
-    for (uint32_t k : order) {
-      sorted.x.push_back(c.x[k]);
-      sorted.y.push_back(c.y[k]);
-      sorted.z.push_back(c.z[k]);
-      sorted.body.push_back(c.body[k]);
-      sorted.type.push_back(c.type[k]);
-    }
+    const Cloud sorted = in_cell_order(c, list, box);
     list.build(sorted.coords(), box);
     std::set<std::pair<uint32_t, uint32_t>> got;
     for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
@@ -112,16 +118,7 @@ TEST(VerletList, SizeClassesFindExactlyTheBruteForcePairs) {
     for (size_t i = 0; i < c.type.size(); ++i) c.type[i] = i % 50 == 0 ? 1 : 0;  // 2% big spheres
     VerletList list;
     list.configure(cut, 2, 0.3);
-    if (sorted) {
-      std::vector<uint32_t> order;
-      list.spatial_order(c.coords(), 40.0, order);
-      Cloud s = c;
-      for (size_t k = 0; k < order.size(); ++k) {
-        s.x[k] = c.x[order[k]], s.y[k] = c.y[order[k]], s.z[k] = c.z[order[k]];
-        s.body[k] = c.body[order[k]], s.type[k] = c.type[order[k]];
-      }
-      c = s;
-    }
+    if (sorted) c = in_cell_order(c, list, 40.0);
     list.build(c.coords(), 40.0);
     std::set<std::pair<uint32_t, uint32_t>> got;
     for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
@@ -175,13 +172,7 @@ TEST(VerletList, RefusesASphereWithTooManyNeighbours) {
     }
     VerletList list;
     list.configure({1.0}, 1, 0.3);
-    if (sorted) {
-      std::vector<uint32_t> order;
-      list.spatial_order(c.coords(), 20.0, order);
-      Cloud s = c;
-      for (size_t k = 0; k < n; ++k) s.x[k] = c.x[order[k]], s.y[k] = c.y[order[k]], s.z[k] = c.z[order[k]];
-      c = s;
-    }
+    if (sorted) c = in_cell_order(c, list, 20.0);
     try {
       list.build(c.coords(), 20.0);
       FAIL() << "expected the neighbour limit to stop the build, sorted " << sorted;

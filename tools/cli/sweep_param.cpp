@@ -10,6 +10,7 @@
 #include "analysis/cube_order.h"
 #include "io/error.h"
 #include "io/scene_file.h"
+#include "io/text_words.h"
 #include "model/reduced_pressure.h"
 #include "model/sizes.h"
 #include "options.h"
@@ -18,19 +19,8 @@ namespace cli {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const size_t b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-std::vector<std::string> words(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<std::string> w;
-  std::string s;
-  while (in >> s) w.push_back(s);
-  return w;
-}
+using fpk::trim;
+using fpk::words;
 
 std::string join(const std::vector<std::string>& w) {
   std::string s;
