@@ -50,11 +50,12 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
 
   pool.run([&](int t) {
     ThreadState& ts = threads_[t];
-    ts.f.assign(3 * n, 0);
+    std::vector<int64_t>& f = t == 0 ? out.f : ts.f;
+    f.assign(3 * n, 0);
     size_t longest = 0;
     for (size_t i = bounds[t]; i < bounds[t + 1]; ++i)
       longest = std::max<size_t>(longest, offsets[i + 1] - offsets[i]);
-    ts.scratch.prepare(ts.k, ts.f.data(), longest);
+    ts.scratch.prepare(ts.k, f.data(), longest);
     ts.min_r2.assign(static_cast<size_t>(ntypes_) * ntypes_, std::numeric_limits<double>::infinity());
     ts.k.min_r2 = ts.min_r2.data();
     kernel(args, bounds[t], bounds[t + 1], ts.k);
@@ -86,9 +87,6 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
     throw OverflowError(msg.str());
   }
 
-  out.fx.resize(n);
-  out.fy.resize(n);
-  out.fz.resize(n);
   out.virial = out.energy = 0;
   const int nt = ntypes_;
   out.min_r2.assign(static_cast<size_t>(nt) * nt, std::numeric_limits<double>::infinity());
@@ -101,18 +99,14 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
         m = std::min(m, ts.min_r2[a * nt + b]);
       }
   }
+  if (nthreads == 1) return;
+  // Integer sums: adding the other threads' buffers into thread 0's in any grouping gives the same bits.
   pool.run([&](int t) {
-    const size_t lo = n * t / nthreads, hi = n * (t + 1) / nthreads;
-    for (size_t i = lo; i < hi; ++i) {
-      int64_t sx = 0, sy = 0, sz = 0;
-      for (const ThreadState& ts : threads_) {
-        sx += ts.f[3 * i + 0];
-        sy += ts.f[3 * i + 1];
-        sz += ts.f[3 * i + 2];
-      }
-      out.fx[i] = sx;
-      out.fy[i] = sy;
-      out.fz[i] = sz;
+    const size_t lo = 3 * (n * t / nthreads), hi = 3 * (n * (t + 1) / nthreads);
+    int64_t* f = out.f.data();
+    for (size_t u = 1; u < threads_.size(); ++u) {
+      const int64_t* g = threads_[u].f.data();
+      for (size_t k = lo; k < hi; ++k) f[k] += g[k];
     }
   });
 }

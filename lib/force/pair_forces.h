@@ -32,7 +32,12 @@ struct PairInputs {
 };
 
 struct PairOutputs {
-  std::vector<int64_t> fx, fy, fz;  // fixed-point force on each sphere slot (SphereCoords::id gives the sphere)
+  // Fixed-point force on each sphere slot (SphereCoords::id gives the sphere), x y z interleaved: the first
+  // thread sums into it directly, so one thread keeps one copy of the forces.
+  std::vector<int64_t> f;
+  int64_t fx(size_t slot) const { return f[3 * slot + 0]; }
+  int64_t fy(size_t slot) const { return f[3 * slot + 1]; }
+  int64_t fz(size_t slot) const { return f[3 * slot + 2]; }
   int128 virial = 0;                // sum over pairs of (R_mu - R_nu) . f_ij, fixed point
   int128 energy = 0;                // sum over pairs of phi, fixed point (only if computed)
   // The smallest r^2 of the pairs inside their cutoff, per unordered type pair: [a * ntypes + b] for a <= b
@@ -52,7 +57,7 @@ class PairForces {
 
  private:
   struct ThreadState {
-    std::vector<int64_t> f;  // 3 n, interleaved
+    std::vector<int64_t> f;  // 3 n, interleaved (unused by thread 0, which sums into PairOutputs::f)
     std::vector<double> min_r2;  // ntypes^2, by ordered type pair
     PairKernelScratch scratch;
     PairKernelState k;

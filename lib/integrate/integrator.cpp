@@ -1,5 +1,6 @@
 #include "integrate/integrator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "integrate/rigid_rotation.h"
@@ -76,17 +77,26 @@ void kick_rotate_drift(System& s, const BodyLoads& loads, double half, double h,
 }
 
 // Sum over bodies of term(i), each term computed on the pool's threads (term may also update body i), added
-// in body order: the same bits as one serial loop, for any thread count.
+// in body order: the same bits as one serial loop, for any thread count. The terms go through a buffer of at
+// most kSumBlock values, so a million bodies do not need a million-entry scratch array.
 template <class Term>
 double sum_over_bodies(size_t nb, ThreadPool* pool, const Term& term) {
+  double k = 0.0;
+  if (!pool || pool->size() == 1) {
+    for (size_t i = 0; i < nb; ++i) k += term(i);
+    return k;
+  }
+  constexpr size_t kSumBlock = size_t{1} << 16;
   thread_local std::vector<double> scratch;
   std::vector<double>& terms = scratch;  // the caller's: a worker naming `scratch` would get its own
-  terms.resize(nb);
-  parallel_ranges(pool, nb, [&](size_t lo, size_t hi) {
-    for (size_t i = lo; i < hi; ++i) terms[i] = term(i);
-  });
-  double k = 0.0;
-  for (double v : terms) k += v;
+  terms.resize(std::min(nb, kSumBlock));
+  for (size_t first = 0; first < nb; first += kSumBlock) {
+    const size_t count = std::min(kSumBlock, nb - first);
+    parallel_ranges(pool, count, [&](size_t lo, size_t hi) {
+      for (size_t i = lo; i < hi; ++i) terms[i] = term(first + i);
+    });
+    for (size_t i = 0; i < count; ++i) k += terms[i];
+  }
   return k;
 }
 

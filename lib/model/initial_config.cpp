@@ -80,6 +80,7 @@ void place_on_lattice(System& s, const LatticeStart& start) {
   while (static_cast<size_t>(side) * side * side < order.size()) ++side;
   s.box = side * start.spacing;
   s.bodies.clear();
+  s.bodies.reserve(order.size());
   for (size_t i = 0; i < order.size(); ++i) {
     Body b;
     b.templ = order[i];

@@ -36,6 +36,24 @@ size_t wrap_all(const SphereCoords& s, double inv_box, double* fx, double* fy, d
   return n;
 }
 
+// The cell of a wrapped fractional position, in a grid of cells^3 (row-major, z fastest).
+inline uint32_t cell_index(double fx, double fy, double fz, int cells) {
+  int c[3] = {static_cast<int>(fx * cells), static_cast<int>(fy * cells), static_cast<int>(fz * cells)};
+  for (int& ck : c)
+    if (ck >= cells) ck = cells - 1;
+  return static_cast<uint32_t>((c[0] * cells + c[1]) * cells + c[2]);
+}
+
+// Makes room for `need` entries in a list piece. The pieces keep their size from build to build, so this grows
+// them rarely; by a quarter, not the doubling of std::vector::resize, because at a million spheres the list is
+// the largest array there is.
+inline void ensure_room(std::vector<uint32_t>& piece, size_t need) {
+  if (piece.size() >= need) return;
+  const size_t len = need + need / 4 + 64;
+  piece.reserve(len);
+  piece.resize(len);
+}
+
 // box^2 |minimum image of (s_i - s_j)|^2 for wrapped fractional positions (|difference| < 1 per coordinate).
 inline double fraction_distance2(double dx, double dy, double dz, double box2) {
   dx -= static_cast<double>((dx > 0.5) - (dx < -0.5));
@@ -76,10 +94,7 @@ void VerletList::fill_grid(const double* fx, const double* fy, const double* fz,
   g.cell_of.resize(n);
   g.sorted.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    int c[3] = {static_cast<int>(fx[i] * cells), static_cast<int>(fy[i] * cells), static_cast<int>(fz[i] * cells)};
-    for (int& ck : c)
-      if (ck >= cells) ck = cells - 1;
-    g.cell_of[i] = static_cast<uint32_t>((c[0] * cells + c[1]) * cells + c[2]);
+    g.cell_of[i] = cell_index(fx[i], fy[i], fz[i], cells);
     ++g.head[g.cell_of[i] + 1];
   }
   for (size_t c = 0; c < ncell; ++c) g.head[c + 1] += g.head[c];
@@ -91,16 +106,43 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
                                ThreadPool* pool) const {
   const size_t n = s.count;
   const double inv_box = 1.0 / box;
-  CellGrid g;
-  g.side = std::max(1, cells_per_side(box, n, max_cut_ + skin_));
-  std::vector<double> fx(n), fy(n), fz(n);
-  if (wrap_all(s, inv_box, fx.data(), fy.data(), fz.data(), pool) < n) {
-    order.resize(n);
-    for (size_t k = 0; k < n; ++k) order[k] = static_cast<uint32_t>(k);  // build() reports the sphere
-    return;
-  }
-  fill_grid(fx.data(), fy.data(), fz.data(), n, g);
-  order = g.sorted;
+  const int cells = std::max(1, cells_per_side(box, n, max_cut_ + skin_));
+  // The cells that build() will find (the same wrapping, the same rounding), computed a block at a time so
+  // that no n-sized arrays of fractions are needed.
+  std::vector<uint32_t> cell_of(n);
+  const int parts = pool ? pool->size() : 1;
+  std::vector<size_t> first_bad(parts, n);
+  auto part = [&](int t) {
+    constexpr size_t kBlock = 256;
+    double fx[kBlock], fy[kBlock], fz[kBlock];
+    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
+    for (size_t b = lo; b < hi; b += kBlock) {
+      const size_t m = std::min(kBlock, hi - b);
+      wrap_fractions(s.x + b, m, inv_box, fx);
+      wrap_fractions(s.y + b, m, inv_box, fy);
+      wrap_fractions(s.z + b, m, inv_box, fz);
+      for (size_t k = 0; k < m; ++k) {
+        if (!std::isfinite(fx[k] + fy[k] + fz[k])) {
+          first_bad[t] = b + k;
+          return;
+        }
+        cell_of[b + k] = cell_index(fx[k], fy[k], fz[k], cells);
+      }
+    }
+  };
+  if (pool && parts > 1) pool->run(part);
+  else part(0);
+  order.resize(n);
+  for (size_t bad : first_bad)
+    if (bad < n) {
+      for (size_t k = 0; k < n; ++k) order[k] = static_cast<uint32_t>(k);  // build() reports the sphere
+      return;
+    }
+  const size_t ncell = static_cast<size_t>(cells) * cells * cells;
+  std::vector<uint32_t> next(ncell + 1, 0);
+  for (size_t i = 0; i < n; ++i) ++next[cell_of[i] + 1];
+  for (size_t c = 0; c < ncell; ++c) next[c + 1] += next[c];
+  for (size_t i = 0; i < n; ++i) order[next[cell_of[i]]++] = static_cast<uint32_t>(i);
 }
 
 void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
@@ -162,7 +204,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
     const double* cut2 = &list_cut2_[s.type[i] * ntypes_];
     const RunScan run{fx, fy, fz, s.body, one_type ? nullptr : s.type, cut2, sxi, syi, szi, box2, bi};
     auto scan = [&](const uint32_t* js, size_t count) {
-      if (out.size() < used + count) out.resize(2 * (used + count));
+      ensure_room(out, used + count);
       uint32_t* o = out.data() + used;
       size_t m = 0;
       for (size_t k = 0; k < count; ++k) {
@@ -177,7 +219,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
     auto scan_slots = [&](size_t lo, size_t hi) {
       if (hi <= lo) return;
       const size_t count = hi - lo;
-      if (out.size() < used + count + 8) out.resize(2 * (used + count) + 8);
+      ensure_room(out, used + count + 8);
       used += scan_run(run, lo, count, out.data() + used);
     };
     if (cells == 0) {
@@ -210,14 +252,14 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       }
   };
 
-  // Each thread lists a contiguous range of slots into its own piece; the pieces are joined in order,
-  // so the list is the same for any thread count.
+  // Each thread lists a contiguous range of slots into its own piece (the first thread's piece is the list
+  // itself); the pieces are joined in order, so the list is the same for any thread count.
   const int parts = pool ? pool->size() : 1;
   part_neighbours_.resize(parts);
   part_used_.assign(parts, 0);
   offsets_.assign(n + 1, 0);
   auto build_part = [&](int t) {
-    std::vector<uint32_t>& piece = part_neighbours_[t];  // keeps its size from the previous build
+    std::vector<uint32_t>& piece = t == 0 ? neighbours_ : part_neighbours_[t];  // keeps its size
     size_t used = 0;
     const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
     for (size_t i = lo; i < hi; ++i) {
@@ -241,14 +283,15 @@ void VerletList::join_parts(size_t n, int parts, const SphereCoords& s, bool deg
   const size_t total = base[parts];
   if (total >= (size_t{1} << 32))
     throw Error("neighbour list: " + std::to_string(total) + " pairs within r_c + skin exceed 2^32");
-  neighbours_.resize(total);
+  if (neighbours_.capacity() < total) neighbours_.reserve(total + total / 8);  // not resize's doubling
+  neighbours_.resize(total);  // part 0 is in place already
   auto place = [&](int t) {  // each part's offsets and pairs go to their place: the same list for any thread count
+    if (t == 0) return;
     const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
     for (size_t i = lo; i < hi; ++i) offsets_[i + 1] += static_cast<uint32_t>(base[t]);
     std::copy(part_neighbours_[t].begin(), part_neighbours_[t].begin() + part_used_[t], neighbours_.begin() + base[t]);
   };
   if (pool && parts > 1) pool->run(place);
-  else for (int t = 0; t < parts; ++t) place(t);
   if (degrees_bounded) return;
 
   std::vector<uint32_t> degree(n, 0);
@@ -305,7 +348,7 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
   part_used_.assign(parts, 0);
   offsets_.assign(n + 1, 0);
   auto build_part = [&](int t) {
-    std::vector<uint32_t>& out = part_neighbours_[t];
+    std::vector<uint32_t>& out = t == 0 ? neighbours_ : part_neighbours_[t];
     size_t used = 0;
     const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
     for (size_t i = lo; i < hi; ++i) {
@@ -327,7 +370,7 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
                         nz = all ? oz : (cz + oz + cells) % cells;
               const size_t c = (static_cast<size_t>(nx) * cells + ny) * cells + nz;
               const uint32_t k0 = type_head[b][c], k1 = type_head[b][c + 1];
-              if (out.size() < used + (k1 - k0)) out.resize(2 * (used + (k1 - k0)) + 64);
+              ensure_room(out, used + (k1 - k0));
               for (uint32_t k = k0; k < k1; ++k) {
                 const uint32_t j = type_sorted[b][k];
                 const double r2 = fraction_distance2(fx[i] - fx[j], fy[i] - fy[j], fz[i] - fz[j], box2);

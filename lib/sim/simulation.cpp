@@ -166,13 +166,17 @@ void Simulation::configure() {
   slot_id_.resize(n);
   slot_of_.resize(n);
   for (size_t i = 0; i < n; ++i) slot_id_[i] = slot_of_[i] = static_cast<uint32_t>(i);
-  for (std::vector<double>* v : {&x_, &y_, &z_, &ox_, &oy_, &oz_, &vx_, &vy_, &vz_}) v->assign(n, 0.0);
   point_bodies_ = true;
   rigid_offsets_ = false;
   for (const Body& b : sys_.bodies) {
     const BodyTemplate& t = sys_.templates[b.templ];
     point_bodies_ = point_bodies_ && !t.rotates() && t.positions.size() == 1;
     rigid_offsets_ = rigid_offsets_ || t.rotates();  // only a rotating body's spheres sit off its centre
+  }
+  for (std::vector<double>* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) v->assign(n, 0.0);
+  for (std::vector<double>* v : {&ox_, &oy_, &oz_}) {  // all zero unless some body rotates: not stored then
+    v->assign(rigid_offsets_ ? n : 0, 0.0);
+    v->shrink_to_fit();
   }
 }
 
@@ -210,7 +214,7 @@ void Simulation::update_spheres(const System& s) {
         for (size_t k = 0; k < tp.positions.size(); ++k) {
           const size_t j = slot_of_[first + k];
           x_[j] = b.R.x; y_[j] = b.R.y; z_[j] = b.R.z;
-          ox_[j] = oy_[j] = oz_[j] = 0.0;
+          if (rigid_offsets_) ox_[j] = oy_[j] = oz_[j] = 0.0;
           vx_[j] = v.x; vy_[j] = v.y; vz_[j] = v.z;
         }
         continue;
@@ -238,27 +242,29 @@ SphereCoords Simulation::coords() const {
 void Simulation::rebuild_neighbours(double box) {
   // Sorting never changes a result (integer force sums, noise keyed by sphere id); it only puts the spheres
   // a pair loop visits together next to each other in memory.
-  std::vector<uint32_t> order;
-  list_.spatial_order(coords(), box, order, pool_.get());
-  const size_t n = order.size();
-  auto permute = [&](auto& v, auto& tmp) {
-    tmp.resize(n);
+  {  // the sort's scratch arrays are gone before the list build allocates its own
+    std::vector<uint32_t> order;
+    list_.spatial_order(coords(), box, order, pool_.get());
+    const size_t n = order.size();
+    auto permute = [&](auto& v, auto& tmp) {
+      tmp.resize(n);
+      parallel_ranges(pool_.get(), n, [&](size_t lo, size_t hi) {
+        for (size_t k = lo; k < hi; ++k) tmp[k] = v[order[k]];
+      });
+      v.swap(tmp);
+    };
+    std::vector<double> tmp;
+    for (std::vector<double>* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) permute(*v, tmp);
+    if (rigid_offsets_)  // otherwise every offset is zero
+      for (std::vector<double>* v : {&ox_, &oy_, &oz_}) permute(*v, tmp);
+    std::vector<int32_t> itmp;
+    for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_}) permute(*v, itmp);
+    std::vector<uint32_t> ids;
+    permute(slot_id_, ids);
     parallel_ranges(pool_.get(), n, [&](size_t lo, size_t hi) {
-      for (size_t k = lo; k < hi; ++k) tmp[k] = v[order[k]];
+      for (size_t k = lo; k < hi; ++k) slot_of_[slot_id_[k]] = static_cast<uint32_t>(k);
     });
-    v.swap(tmp);
-  };
-  std::vector<double> tmp;
-  for (std::vector<double>* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) permute(*v, tmp);
-  if (rigid_offsets_)  // otherwise every offset is zero
-    for (std::vector<double>* v : {&ox_, &oy_, &oz_}) permute(*v, tmp);
-  std::vector<int32_t> itmp;
-  for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_}) permute(*v, itmp);
-  std::vector<uint32_t> ids;
-  permute(slot_id_, ids);
-  parallel_ranges(pool_.get(), n, [&](size_t lo, size_t hi) {
-    for (size_t k = lo; k < hi; ++k) slot_of_[slot_id_[k]] = static_cast<uint32_t>(k);
-  });
+  }
   list_.build(coords(), box, pool_.get());
 }
 
@@ -292,8 +298,8 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
     parallel_ranges(pool_.get(), nb, [&](size_t lo, size_t hi) {
       for (size_t i = lo; i < hi; ++i) {
         const uint32_t j = slot_of_[i];
-        loads.force[i] = Vec3(static_cast<double>(out_.fx[j]) * to_force, static_cast<double>(out_.fy[j]) * to_force,
-                              static_cast<double>(out_.fz[j]) * to_force);
+        loads.force[i] = Vec3(static_cast<double>(out_.fx(j)) * to_force, static_cast<double>(out_.fy(j)) * to_force,
+                              static_cast<double>(out_.fz(j)) * to_force);
         loads.torque[i] = Vec3();
       }
     });
@@ -306,12 +312,12 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
         const bool rotates = s.templates[s.bodies[i].templ].rotates();
         for (uint32_t id = body_first_[i]; id < body_first_[i + 1]; ++id) {
           const uint32_t j = slot_of_[id];
-          sx += out_.fx[j];
-          sy += out_.fy[j];
-          sz += out_.fz[j];
+          sx += out_.fx(j);
+          sy += out_.fy(j);
+          sz += out_.fz(j);
           if (!rotates) continue;
-          const Vec3 f(static_cast<double>(out_.fx[j]) * to_force, static_cast<double>(out_.fy[j]) * to_force,
-                       static_cast<double>(out_.fz[j]) * to_force);
+          const Vec3 f(static_cast<double>(out_.fx(j)) * to_force, static_cast<double>(out_.fy(j)) * to_force,
+                       static_cast<double>(out_.fz(j)) * to_force);
           torque += cross(Vec3(ox_[j], oy_[j], oz_[j]), f);
         }
         loads.force[i] = Vec3(static_cast<double>(sx) * to_force, static_cast<double>(sy) * to_force,

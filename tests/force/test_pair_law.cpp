@@ -62,10 +62,10 @@ TEST(PairLaw, NewtonsThirdLawHoldsBitwise) {
   sc.system.bodies[1].R = Vec3(1.0 + 0.61, 1.0 - 0.52, 1.0 + 0.57);
   Simulation sim(sc.system, sc.params);
   const PairOutputs& f = sim.sphere_forces();
-  EXPECT_NE(f.fx[0], 0);
-  EXPECT_EQ(f.fx[0], -f.fx[1]);
-  EXPECT_EQ(f.fy[0], -f.fy[1]);
-  EXPECT_EQ(f.fz[0], -f.fz[1]);
+  EXPECT_NE(f.fx(0), 0);
+  EXPECT_EQ(f.fx(0), -f.fx(1));
+  EXPECT_EQ(f.fy(0), -f.fy(1));
+  EXPECT_EQ(f.fz(0), -f.fz(1));
   const BodyLoads& l = sim.loads();
   EXPECT_EQ(l.force[0].x, -l.force[1].x);
   EXPECT_EQ(l.force[0].y, -l.force[1].y);
@@ -80,7 +80,7 @@ TEST(PairLaw, PairBeyondCutoffContributesNothing) {
   const double rc = probe.cutoff(0, 0);
   sc.system.bodies[1].R = Vec3(1.0 + rc * (1.0 + 1e-12), 1.0, 1.0);
   Simulation sim(sc.system, sc.params);
-  EXPECT_EQ(sim.sphere_forces().fx[0], 0);
+  EXPECT_EQ(sim.sphere_forces().fx(0), 0);
   EXPECT_EQ(sim.loads().virial, 0.0);
 }
 

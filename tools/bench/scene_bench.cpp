@@ -4,6 +4,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench_measure.h"
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
     if (opt.scene.empty()) return kExitOk;
     fpk::Scene scene = fpk::load_scene_file(opt.scene);
     if (opt.threads > 0) scene.params.threads = opt.threads;
-    sim = std::make_unique<fpk::Simulation>(scene.system, scene.params);
+    sim = std::make_unique<fpk::Simulation>(std::move(scene.system), scene.params);  // one copy of the bodies
   } catch (const bench::BenchUsageError& e) {
     std::fprintf(stderr, "fillerpack_bench: %s (see 'fillerpack_bench --help')\n", e.what());
     return kExitBadInput;

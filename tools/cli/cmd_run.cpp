@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <utility>
 
 #include "commands.h"
 #include "exit_codes.h"
@@ -57,7 +58,8 @@ int cmd_run(const std::vector<std::string>& args) {
       // A state a run has reached has no lattice overlaps to relax, and a relaxation would change it.
       sc.params.start_relaxation = false;
     }
-    sim = std::make_unique<fpk::Simulation>(sc.system, sc.params);
+    // The scene's bodies move into the simulation (one copy at a million spheres); nothing below reads them.
+    sim = std::make_unique<fpk::Simulation>(std::move(sc.system), sc.params);
   }
   const uint64_t start = sim->system().step;
 
