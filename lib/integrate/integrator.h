@@ -32,7 +32,8 @@ class ThreadPool;
 // torque, the molecular virial W and (optionally) the potential energy U.
 struct BodyLoads {
   std::vector<Vec3> force;
-  std::vector<Vec3> torque;
+  std::vector<Vec3> torque;  // may be empty when no body rotates (every torque is zero): read it by torque_of()
+  Vec3 torque_of(size_t body) const { return torque.empty() ? Vec3() : torque[body]; }
   double virial = 0.0;
   double energy = 0.0;
 };

@@ -175,6 +175,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       max_range = std::max(max_range, r);
     }
   const bool by_class = ntypes_ > 1 && max_range > 1.5 * min_range;
+  if (builds_ == 1) reserve_for_uniform_density(per_type, box, pool ? pool->size() : 1);
   grid_.side = by_class ? cells_per_side(box, n, min_range) : cells_per_side(box, n, max_cut_ + skin_);
   if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_);
   const int cells = grid_.side;
@@ -386,6 +387,29 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
   if (pool) pool->run(build_part);
   else build_part(0);
   join_parts(n, parts, s, false, pool);
+}
+
+void VerletList::reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts) {
+  // Pairs within the list ranges of a uniform fluid at the mean density, plus a tenth (same-body pairs are
+  // counted too, which only overestimates). Without it the list grows during the first builds, and each growth
+  // holds the old and the new array at once: at a million spheres the largest moment of the run.
+  constexpr double kFourThirdsPi = 4.18879020478639;
+  double pairs = 0.0;
+  const double volume = box * box * box;
+  for (int a = 0; a < ntypes_; ++a)
+    for (int b = 0; b < ntypes_; ++b) {
+      const double r = std::sqrt(list_cut2_[a * ntypes_ + b]);
+      pairs += 0.5 * static_cast<double>(per_type[a]) * static_cast<double>(per_type[b]) / volume * kFourThirdsPi * r * r * r;
+    }
+  const size_t per_part = static_cast<size_t>(std::min(1.1 * pairs / parts, 4294967295.0)) + 1024;
+  auto presize = [per_part](std::vector<uint32_t>& piece) {
+    if (piece.size() >= per_part) return;
+    piece.reserve(per_part);
+    piece.resize(per_part);
+  };
+  presize(neighbours_);
+  part_neighbours_.resize(parts);
+  for (int t = 1; t < parts; ++t) presize(part_neighbours_[t]);
 }
 
 bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* pool) const {

@@ -71,6 +71,7 @@ class VerletList {
   void build_by_class(const SphereCoords& s, double box, ThreadPool* pool, const std::vector<size_t>& per_type);
   // Concatenates the per-thread pieces; checks every sphere's neighbour count unless degrees_bounded.
   void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
+  void reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts);
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const;
 
   std::vector<uint32_t> offsets_, neighbours_;

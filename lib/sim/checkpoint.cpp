@@ -105,7 +105,7 @@ void Simulation::save_checkpoint(const std::string& path) const {
     put(w, b.q);
     put(w, b.pi);
     put(w, loads_.force[i]);
-    put(w, loads_.torque[i]);
+    put(w, loads_.torque_of(i));
   }
   w.put_double(loads_.virial);
   w.put_double(loads_.energy);

@@ -292,7 +292,7 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
 
   const size_t nb = s.bodies.size();
   loads.force.resize(nb);
-  loads.torque.resize(nb);
+  loads.torque.resize(rigid_offsets_ ? nb : 0);  // no body rotates: every torque is zero, none is stored
   const double to_force = scale_.fixed_to_force;
   if (point_bodies_) {  // body i is sphere i, at its centre: the force is its sphere's, the torque zero
     parallel_ranges(pool_.get(), nb, [&](size_t lo, size_t hi) {
@@ -300,7 +300,6 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
         const uint32_t j = slot_of_[i];
         loads.force[i] = Vec3(static_cast<double>(out_.fx(j)) * to_force, static_cast<double>(out_.fy(j)) * to_force,
                               static_cast<double>(out_.fz(j)) * to_force);
-        loads.torque[i] = Vec3();
       }
     });
   } else {
@@ -322,7 +321,7 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
         }
         loads.force[i] = Vec3(static_cast<double>(sx) * to_force, static_cast<double>(sy) * to_force,
                               static_cast<double>(sz) * to_force);
-        loads.torque[i] = torque;
+        if (rigid_offsets_) loads.torque[i] = torque;
       }
     });
   }
@@ -431,8 +430,8 @@ uint64_t Simulation::state_hash() const {
       h.add_double(v);
   }
   for (size_t i = 0; i < loads_.force.size(); ++i) {
-    for (double v : {loads_.force[i].x, loads_.force[i].y, loads_.force[i].z, loads_.torque[i].x, loads_.torque[i].y,
-                     loads_.torque[i].z})
+    const Vec3 torque = loads_.torque_of(i);
+    for (double v : {loads_.force[i].x, loads_.force[i].y, loads_.force[i].z, torque.x, torque.y, torque.z})
       h.add_double(v);
   }
   h.add_double(loads_.virial);
