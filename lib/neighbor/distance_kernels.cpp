@@ -12,7 +12,7 @@
 namespace fpk {
 
 #if defined(FPK_KERNEL_X86_V4)
-size_t scan_run_x86_v4(const RunScan& r, size_t lo, size_t count, uint32_t* out);  // scan_run_x86_v4.cpp
+size_t scan_runs_x86_v4(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out);  // scan_run_x86_v4.cpp
 #endif
 
 namespace {
@@ -86,20 +86,27 @@ size_t scan_run_generic(const RunScan& r, size_t lo, size_t count, uint32_t* out
   return m;
 }
 
-using ScanRunFn = size_t (*)(const RunScan&, size_t, size_t, uint32_t*);
+size_t scan_runs_generic(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out) {
+  size_t m = 0;
+  for (size_t k = 0; k < nruns; ++k)
+    if (runs[k].hi > runs[k].lo) m += scan_run_generic(r, runs[k].lo, runs[k].hi - runs[k].lo, out + m);
+  return m;
+}
 
-ScanRunFn pick_scan_run() {
+using ScanRunsFn = size_t (*)(const RunScan&, const SlotRun*, size_t, uint32_t*);
+
+ScanRunsFn pick_scan_runs() {
 #if defined(FPK_KERNEL_X86_V4)
-  if (__builtin_cpu_supports("x86-64-v4")) return scan_run_x86_v4;
+  if (__builtin_cpu_supports("x86-64-v4")) return scan_runs_x86_v4;
 #endif
-  return scan_run_generic;
+  return scan_runs_generic;
 }
 
 }  // namespace
 
-size_t scan_run(const RunScan& r, size_t lo, size_t count, uint32_t* out) {
-  static const ScanRunFn fn = pick_scan_run();
-  return fn(r, lo, count, out);
+size_t scan_runs(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out) {
+  static const ScanRunsFn fn = pick_scan_runs();
+  return fn(r, runs, nruns, out);
 }
 
 FPK_CLONES

@@ -21,10 +21,11 @@ void run_distances(const double* fx, const double* fy, const double* fz, size_t 
 double max_fraction_displacement2(const double* x, const double* y, const double* z, const double* ref_x,
                                   const double* ref_y, const double* ref_z, size_t n, double inv_box);
 
-// One run of candidate slots [lo, lo + count) for sphere i in a list build: the candidates of other bodies
+// Runs of candidate slots [lo, hi) for sphere i in a list build: the candidates of other bodies
 // (body[k] != body_i) within their list range (r2 < cut2[type[k]], or cut2[0] when type is null), with r2 as
-// run_distances gives it, are appended to out; returns how many. out must have room for count + 8 entries
-// (the x86-64-v4 version, picked at run time where the CPU has AVX-512, stores whole vectors).
+// run_distances gives it, are appended to out, run after run; returns how many. out must have room for all
+// the runs' slots + 8 entries (the x86-64-v4 version, picked at run time where the CPU has AVX-512, stores whole
+// vectors). One call per sphere for all its runs: the set-up and the dispatch are paid once.
 struct RunScan {
   const double *fx, *fy, *fz;  // wrapped fractional positions of all slots
   const int32_t* body;
@@ -33,7 +34,10 @@ struct RunScan {
   double sxi, syi, szi, box2;
   int32_t body_i;
 };
-size_t scan_run(const RunScan& r, size_t lo, size_t count, uint32_t* out);
+struct SlotRun {
+  size_t lo, hi;
+};
+size_t scan_runs(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out);
 
 // r2[k] = |r_i - r_j|^2 under the minimum image for j = js[k], k < count: the same bits as the pair kernel's
 // separations (floor by int32 truncation, exact for the |t| < 1e9 that a finite state gives).

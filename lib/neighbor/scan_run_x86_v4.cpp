@@ -1,5 +1,5 @@
-// scan_run() (distance_kernels.h) with AVX-512, compiled for x86-64-v4 (CMake sets -march for this file): the
-// distance, the body and range tests and the compaction of one run of candidates in a single pass, eight
+// scan_runs() (distance_kernels.h) with AVX-512, compiled for x86-64-v4 (CMake sets -march for this file): the
+// distance, the body and range tests and the compaction of each run of candidates in a single pass, eight
 // at a time, the accepted slots compressed in a register and stored as a whole vector. The same selects
 // and products as run_distances, so the list holds exactly the same pairs.
 #include "neighbor/distance_kernels.h"
@@ -9,7 +9,7 @@
 
 namespace fpk {
 
-size_t scan_run_x86_v4(const RunScan& r, size_t lo, size_t count, uint32_t* out) {
+size_t scan_runs_x86_v4(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out) {
   const __m512d one = _mm512_set1_pd(1.0), half = _mm512_set1_pd(0.5), minus_half = _mm512_set1_pd(-0.5);
   const __m512d box2 = _mm512_set1_pd(r.box2);
   const __m512d sxi = _mm512_set1_pd(r.sxi), syi = _mm512_set1_pd(r.syi), szi = _mm512_set1_pd(r.szi);
@@ -29,6 +29,8 @@ size_t scan_run_x86_v4(const RunScan& r, size_t lo, size_t count, uint32_t* out)
     return _mm512_mask_add_pd(d, _mm512_cmp_pd_mask(d, minus_half, _CMP_LT_OQ), d, one);
   };
   size_t m = 0;
+  for (size_t run = 0; run < nruns; ++run) {
+    const size_t lo = runs[run].lo, count = runs[run].hi > lo ? runs[run].hi - lo : 0;
   for (size_t k = 0; k < count; k += 8) {
     const size_t base = lo + k;
     const __mmask8 live = count - k >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << (count - k)) - 1u);
@@ -48,6 +50,7 @@ size_t scan_run_x86_v4(const RunScan& r, size_t lo, size_t count, uint32_t* out)
     const __m256i slot = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(base)), lane);
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + m), _mm256_maskz_compress_epi32(in, slot));
     m += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(in)));
+  }
   }
   return m;
 }

@@ -216,13 +216,6 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       }
       used += m;
     };
-    // Slots [lo, hi), all > i, in cell order.
-    auto scan_slots = [&](size_t lo, size_t hi) {
-      if (hi <= lo) return;
-      const size_t count = hi - lo;
-      ensure_room(out, used + count + 8);
-      used += scan_run(run, lo, count, out.data() + used);
-    };
     if (cells == 0) {
       std::vector<uint32_t> all(n - i - 1);
       for (size_t j = i + 1; j < n; ++j) all[j - i - 1] = static_cast<uint32_t>(j);
@@ -233,24 +226,33 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
     const int cz = static_cast<int>(ci % cells);
     const int cy = static_cast<int>((ci / cells) % cells);
     const int cx = static_cast<int>(ci / (static_cast<size_t>(cells) * cells));
+    SlotRun runs[27];  // cell order: runs of slots > i, scanned in one call
+    size_t nruns = 0, room = 8;
+    auto add_run = [&](size_t lo, size_t hi) {
+      if (hi <= lo) return;
+      runs[nruns++] = SlotRun{lo, hi};
+      room += hi - lo;
+    };
     for (int ox = -1; ox <= 1; ++ox)
       for (int oy = -1; oy <= 1; ++oy) {
         const int nx = (cx + ox + cells) % cells, ny = (cy + oy + cells) % cells;
         const size_t column = (static_cast<size_t>(nx) * cells + ny) * cells;
         if (cell_ordered && cz > 0 && cz + 1 < cells) {
           // the three cells cz-1 .. cz+1 of this column are one run of slots; only j > i count
-          const size_t lo = std::max<size_t>(grid_.head[column + cz - 1], i + 1);
-          scan_slots(lo, grid_.head[column + cz + 2]);
+          add_run(std::max<size_t>(grid_.head[column + cz - 1], i + 1), grid_.head[column + cz + 2]);
           continue;
         }
         for (int oz = -1; oz <= 1; ++oz) {
           const size_t c = column + (cz + oz + cells) % cells;
           if (cell_ordered)
-            scan_slots(std::max<size_t>(grid_.head[c], i + 1), grid_.head[c + 1]);
+            add_run(std::max<size_t>(grid_.head[c], i + 1), grid_.head[c + 1]);
           else
             scan(grid_.sorted.data() + grid_.head[c], grid_.head[c + 1] - grid_.head[c]);
         }
       }
+    if (nruns == 0) return;
+    ensure_room(out, used + room);
+    used += scan_runs(run, runs, nruns, out.data() + used);
   };
 
   // Each thread lists a contiguous range of slots into its own piece (the first thread's piece is the list
