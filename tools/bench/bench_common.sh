@@ -55,7 +55,7 @@ find_bench_binary() {
 FPK_BENCH_PLAN="
 spheres4000             4000 10000          200 500
 spheres32000            1000 1500           50 100
-spheres1M               20 40               2 3
+spheres1M               300 100             2 3
 cubes125                3000 20000          500 500
 cubes1000_spheres1000   3000 1200           200 50
 binary6to1              500 800             0 20
