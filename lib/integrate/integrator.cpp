@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "integrate/exact_sum.h"
 #include "integrate/rigid_rotation.h"
 #include "math/det_math.h"
 #include "parallel/thread_pool.h"
@@ -76,33 +77,27 @@ void kick_rotate_drift(System& s, const BodyLoads& loads, double half, double h,
   s.box = d.box;
 }
 
-// Sum over bodies of term(i), each term computed on the pool's threads (term may also update body i), added
-// in body order: the same bits as one serial loop, for any thread count. The terms go through a buffer of at
-// most kSumBlock values, so a million bodies do not need a million-entry scratch array.
+// Sum over bodies of term(i) >= 0, each term computed on the pool's threads (term may also update body i), in
+// fixed point (exact_sum.h): the same bits for any thread count and any order of the bodies.
 template <class Term>
-double sum_over_bodies(size_t nb, ThreadPool* pool, const Term& term) {
-  double k = 0.0;
-  if (!pool || pool->size() == 1) {
-    for (size_t i = 0; i < nb; ++i) k += term(i);
-    return k;
-  }
-  constexpr size_t kSumBlock = size_t{1} << 16;
-  thread_local std::vector<double> scratch;
-  std::vector<double>& terms = scratch;  // the caller's: a worker naming `scratch` would get its own
-  terms.resize(std::min(nb, kSumBlock));
-  for (size_t first = 0; first < nb; first += kSumBlock) {
-    const size_t count = std::min(kSumBlock, nb - first);
-    parallel_ranges(pool, count, [&](size_t lo, size_t hi) {
-      for (size_t i = lo; i < hi; ++i) terms[i] = term(first + i);
-    });
-    for (size_t i = 0; i < count; ++i) k += terms[i];
-  }
-  return k;
+double sum_over_bodies(size_t nb, double unit, ThreadPool* pool, const Term& term) {
+  auto range_sum = [&](size_t lo, size_t hi) {
+    ExactSum sum(unit);
+    for (size_t i = lo; i < hi; ++i) sum.add(term(i));
+    return sum;
+  };
+  if (!pool || pool->size() == 1) return range_sum(0, nb).value();
+  const int parts = pool->size();
+  std::vector<ExactSum> partial(parts, ExactSum(unit));
+  pool->run([&](int t) { partial[t] = range_sum(nb * t / parts, nb * (t + 1) / parts); });
+  ExactSum total(unit);
+  for (const ExactSum& p : partial) total.add(p);
+  return total.value();
 }
 
-// The closing half kicks; returns sum P^2 / M of the kicked momenta (summed in body order).
-double kick_and_sum_kinetic(System& s, const BodyLoads& loads, double half, ThreadPool* pool) {
-  return sum_over_bodies(s.bodies.size(), pool, [&](size_t i) {
+// The closing half kicks; returns sum P^2 / M of the kicked momenta.
+double kick_and_sum_kinetic(System& s, const BodyLoads& loads, double half, double kT, ThreadPool* pool) {
+  return sum_over_bodies(s.bodies.size(), kT, pool, [&](size_t i) {
     Body& b = s.bodies[i];
     const BodyTemplate& t = s.templates[b.templ];
     b.P += half * loads.force[i];
@@ -121,13 +116,13 @@ double verlet_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunc
                    ThreadPool* pool, KineticCache* cache) {
   const double h = p.dt, half = 0.5 * p.dt;
   if (p.constant_pressure) {
-    const double k = cache && cache->step == s.step ? cache->kinetic_x2 : translational_kinetic_x2(s, pool);
+    const double k = cache && cache->step == s.step ? cache->kinetic_x2 : translational_kinetic_x2(s, p.kT, pool);
     barostat_kick(s, p, (k + loads.virial) / (3.0 * s.volume()), half);
   }
   kick_rotate_drift(s, loads, half, h, pool);
   ++s.step;
   compute_loads(s, loads);
-  const double kinetic_x2 = kick_and_sum_kinetic(s, loads, half, pool);
+  const double kinetic_x2 = kick_and_sum_kinetic(s, loads, half, p.kT, pool);
   if (cache) *cache = KineticCache{s.step, kinetic_x2};
   const double pressure = (kinetic_x2 + loads.virial) / (3.0 * s.volume());
   barostat_kick(s, p, pressure, half);
@@ -139,9 +134,9 @@ double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFu
   const double h = p.dt;
   compute_loads(s, loads);
   // Kinetic part of p(t) from the mean of the momenta on either side of t.
-  const double k_before = translational_kinetic_x2(s, pool);
+  const double k_before = translational_kinetic_x2(s, p.kT, pool);
   kick_linear(s, loads, h, pool);
-  const double k_after = translational_kinetic_x2(s, pool);
+  const double k_after = translational_kinetic_x2(s, p.kT, pool);
   const double pressure = (0.5 * (k_before + k_after) + loads.virial) / (3.0 * s.volume());
   barostat_kick(s, p, pressure, h);
   for (size_t i = 0; i < s.bodies.size(); ++i) {
@@ -167,13 +162,13 @@ double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFu
 
 }  // namespace
 
-double translational_kinetic_x2(const System& s, ThreadPool* pool) {
-  return sum_over_bodies(s.bodies.size(), pool,
+double translational_kinetic_x2(const System& s, double kT, ThreadPool* pool) {
+  return sum_over_bodies(s.bodies.size(), kT, pool,
                          [&](size_t i) { return norm2(s.bodies[i].P) / s.templates[s.bodies[i].templ].mass; });
 }
 
-double instantaneous_pressure(const System& s, double virial, ThreadPool* pool) {
-  return (translational_kinetic_x2(s, pool) + virial) / (3.0 * s.volume());
+double instantaneous_pressure(const System& s, double virial, double kT, ThreadPool* pool) {
+  return (translational_kinetic_x2(s, kT, pool) + virial) / (3.0 * s.volume());
 }
 
 double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads, ThreadPool* pool,

@@ -47,15 +47,16 @@ struct KineticCache {
   double kinetic_x2 = 0.0;
 };
 
-// sum P^2 / M, summed in body order (the terms may be computed by the pool's threads)
-double translational_kinetic_x2(const System& s, ThreadPool* pool = nullptr);
-double instantaneous_pressure(const System& s, double virial, ThreadPool* pool = nullptr);
+// sum P^2 / M, an exact fixed-point sum of resolution kT 2^-64 per body (integrate/exact_sum.h): the same bits
+// for any order of the bodies and any thread count
+double translational_kinetic_x2(const System& s, double kT, ThreadPool* pool = nullptr);
+double instantaneous_pressure(const System& s, double virial, double kT, ThreadPool* pool = nullptr);
 
 // One step of either scheme. For NoSquishVerlet, loads must hold the forces of the
 // current state on entry and hold those of the new state on return. For FinchamLeapfrog
 // they are recomputed at the start. Returns the pressure p(t) the barostat used last.
-// The per-body updates run on the pool's threads (over fixed body ranges); sums keep body order, so the
-// result does not depend on the thread count.
+// The per-body updates run on the pool's threads (over fixed body ranges); the sums over bodies are exact, so the
+// result does not depend on the thread count or on the order of the bodies.
 // cache (optional) carries sum P^2 / M from one velocity Verlet step to the next; pass the same one to every
 // step of a run, and only to steps of one run.
 double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,

@@ -100,7 +100,7 @@ const RelaxationReport& Simulation::relax_start() {
     loads_.torque.assign(sys_.bodies.size(), Vec3());
     loads_.virial = 0.0;
   }
-  last_pressure_ = instantaneous_pressure(sys_, loads_.virial);
+  last_pressure_ = instantaneous_pressure(sys_, loads_.virial, par_.kT);
 
   relax_.ran = true;
   relax_.steps = kRelaxSteps;

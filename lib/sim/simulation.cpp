@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "integrate/exact_sum.h"
 #include "integrate/rigid_rotation.h"
 #include "io/error.h"
 #include "io/hash.h"
@@ -59,7 +60,7 @@ Simulation::Simulation(System system, Params params, const BodyLoads* restored)
     loads_.force.assign(sys_.bodies.size(), Vec3());
     loads_.torque.assign(sys_.bodies.size(), Vec3());
   }
-  last_pressure_ = instantaneous_pressure(sys_, loads_.virial);
+  last_pressure_ = instantaneous_pressure(sys_, loads_.virial, par_.kT);
 }
 
 Simulation::~Simulation() = default;
@@ -389,20 +390,29 @@ Observables Simulation::observables() const {
   o.time = static_cast<double>(sys_.step) * par_.dt;
   o.box = sys_.box;
   o.volume = sys_.volume();
-  double vp = 0.0, k_trans2 = 0.0, k_rot2 = 0.0;
+  // Sums that do not depend on the order of the bodies: exact kinetic sums (integrate/exact_sum.h), and the
+  // particle volume as count x volume per template.
+  ExactSum trans(par_.kT), rot(par_.kT);
+  std::vector<size_t> count(sys_.templates.size(), 0);
   int rot_dof = 0;
-  bool volumes_known = true;
   for (const Body& b : sys_.bodies) {
     const BodyTemplate& t = sys_.templates[b.templ];
-    vp += t.particle_volume;
-    volumes_known = volumes_known && t.particle_volume > 0.0;
-    k_trans2 += norm2(b.P) / t.mass;
+    ++count[b.templ];
+    trans.add(norm2(b.P) / t.mass);
     if (t.rotates()) {
       const Vec3 L = body_angular_momentum(b);
-      k_rot2 += dot(L, angular_velocity(L, t.inertia));
+      rot.add(dot(L, angular_velocity(L, t.inertia)));
       rot_dof += t.rotational_dof();
     }
   }
+  double vp = 0.0;
+  bool volumes_known = true;
+  for (size_t k = 0; k < count.size(); ++k) {
+    if (count[k] == 0) continue;
+    vp += static_cast<double>(count[k]) * sys_.templates[k].particle_volume;
+    volumes_known = volumes_known && sys_.templates[k].particle_volume > 0.0;
+  }
+  const double k_trans2 = trans.value(), k_rot2 = rot.value();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double nb = static_cast<double>(sys_.bodies.size());
   o.packing_fraction = volumes_known ? vp / o.volume : nan;

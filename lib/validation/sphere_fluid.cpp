@@ -75,18 +75,28 @@ FluidResult run_fluid(const FluidSpec& spec) {
   Simulation sim(std::move(sc.system), sc.params);
   std::vector<double> xi, rho, t_trans;
   const auto t0 = std::chrono::steady_clock::now();
-  for (uint64_t done = 0; done < spec.steps; done += spec.sample_every) {
-    sim.run(spec.sample_every);
-    const Observables o = sim.observables();
-    xi.push_back(spheres_volume / o.volume);
-    rho.push_back(total / o.volume);
-    t_trans.push_back(o.temperature_trans);
+  auto run_steps = [&](uint64_t steps) {
+    for (uint64_t done = 0; done < steps; done += spec.sample_every) {
+      sim.run(spec.sample_every);
+      const Observables o = sim.observables();
+      xi.push_back(spheres_volume / o.volume);
+      rho.push_back(total / o.volume);
+      t_trans.push_back(o.temperature_trans);
+    }
+    r.steps += steps;
+  };
+  run_steps(spec.steps);
+  r.xi = equilibrated_average(xi);
+  // An MSER cut at its limit (half the samples) says the run is too short to tell equilibration from a slow
+  // fluctuation: the run goes on, by its own length, at most kMaxExtensions times, before it is judged.
+  for (int k = 0; k < kMaxExtensions && r.xi.cut.at_limit; ++k) {
+    run_steps(spec.steps);
+    r.xi = equilibrated_average(xi);
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.sphere_steps_per_second = static_cast<double>(total) * spec.steps / r.wall_seconds;
+  r.sphere_steps_per_second = static_cast<double>(total) * r.steps / r.wall_seconds;
   r.samples = xi.size();
   r.spheres = total;
-  r.xi = equilibrated_average(xi);
   r.rho = equilibrated_average(rho);
   // The temperature over the samples the packing fraction kept.
   r.t_trans = block_average(std::vector<double>(t_trans.begin() + r.xi.cut.discarded, t_trans.end()));

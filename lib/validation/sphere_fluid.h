@@ -40,6 +40,7 @@ struct FluidResult {
   EquilibratedMean rho;         // number density N / V
   MeanError t_trans;            // over the kept samples
   size_t samples = 0;
+  uint64_t steps = 0;           // FluidSpec::steps, or more where the run was extended (run_fluid)
   double wall_seconds = 0.0;
   double sphere_steps_per_second = 0.0;
 };
@@ -47,6 +48,9 @@ struct FluidResult {
 // The scene-file text of the run (docs/scene-format.md), so any point can be rerun with `fillerpack run`.
 std::string fluid_scene_text(const FluidSpec& spec);
 
+// Runs spec.steps steps, and again as many (at most kMaxExtensions times) while the MSER cut of xi is at its
+// limit; FluidResult::steps says how many were run.
+constexpr int kMaxExtensions = 2;
 FluidResult run_fluid(const FluidSpec& spec);
 
 }  // namespace validation

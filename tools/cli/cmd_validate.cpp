@@ -59,12 +59,12 @@ void print_tables(const fpk::validation::SuiteResult& r) {
     const double d = fpk::bh_diameter(1, 1, 12, 1), dp = fpk::bh_diameter_paper(1, 1, 12, 1);
     std::printf("\nmonodisperse soft spheres (n = 12), against Carnahan-Starling with the exact BH diameter d = %.7f\n"
                 "(and, last three columns, the same runs with the paper's d' = %.7f):\n", d, dp);
-    std::printf("  %6s %6s %18s %9s %9s %8s %6s | %7s %9s %9s\n", "p*", "N", "xi +- err", "CS", "xi-CS", "/err",
-                "cut%", "p*'", "xi'", "CS(p*')");
+    std::printf("  %6s %6s %7s %18s %9s %9s %8s %6s | %7s %9s %9s\n", "p*", "N", "steps", "xi +- err", "CS", "xi-CS",
+                "/err", "cut%", "p*'", "xi'", "CS(p*')");
     for (const EosPoint& e : r.eos) {
       const auto& s = e.run.xi;
-      std::printf("  %6.2f %6d %9.5f +- %6.5f %9.5f %+9.5f %+8.1f %5.0f%% | %7.3f %9.5f %9.5f\n", e.p_star,
-                  e.run.spheres, s.stat.mean, s.stat.error,
+      std::printf("  %6.2f %6d %7llu %9.5f +- %6.5f %9.5f %+9.5f %+8.1f %5.0f%% | %7.3f %9.5f %9.5f\n", e.p_star,
+                  e.run.spheres, static_cast<unsigned long long>(e.run.steps), s.stat.mean, s.stat.error,
                   e.xi_cs, s.stat.mean - e.xi_cs, e.dev_sigma(), 100.0 * s.cut.discarded / e.run.samples,
                   e.p_star_paper, e.xi_paper, e.xi_cs_paper);
     }
@@ -146,7 +146,8 @@ int cmd_validate(const std::vector<std::string>& args) {
   };
   std::printf("fillerpack %s validate (%s set, seed %llu, %d thread(s)); runs: n = 12, kT = 1, kappa = 4.5, dt = 0.005,\n"
               "tau_p = 5, r_c = 2 d (LAMMPS set: 2.0); xi from the exact BH diameter; the MSER cut (cut%%) is the\n"
-              "equilibration discarded, error bars are block averages of what is kept\n",
+              "equilibration discarded (a run whose cut reaches half its samples is extended, at most twice, by its own\n"
+              "length), error bars are block averages of what is kept\n",
               FPK_VERSION_STRING, o.full ? "full" : "quick", static_cast<unsigned long long>(o.seed), o.threads);
   std::fflush(stdout);
   const fpk::validation::SuiteResult r = fpk::validation::run_suite(so);

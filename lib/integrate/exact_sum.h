@@ -1,0 +1,47 @@
+// Sums over bodies that do not depend on the order of the terms (the kinetic energies behind the pressure
+// and the temperatures). Each non-negative term is converted once to a fixed point of resolution
+// unit * 2^-64 (truncated) and added as an unsigned 128-bit integer: integer sums are associative, so the
+// threads may split the bodies any way and the bodies may sit in any order in memory, and the sum is the same
+// bit for bit. The resolution is finer than a double's rounding of the sum (for unit = k_B T, 5e-20 k_B T per
+// term), so nothing is lost against a floating-point sum in a fixed order.
+//
+// Range: a term must be below 2^32 units (4e9 k_B T for one body's kinetic energy); with fewer than 2^31 terms
+// the sum is then below 2^127 and cannot wrap. A term out of range (or NaN, or negative) makes the sum NaN,
+// which the guards then report as a non-finite barostat or temperature.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+namespace fpk {
+
+class ExactSum {
+ public:
+  explicit ExactSum(double unit) : to_fixed_(0x1p64 / unit), from_fixed_(unit * 0x1p-64) {}
+
+  void add(double term) {
+    const double x = term * to_fixed_;
+    if (!(x >= 0.0 && x < 0x1p96)) {  // also catches NaN
+      bad_ = true;
+      return;
+    }
+    // x = hi 2^64 + rest with hi = trunc(x / 2^64): both parts are exact in double, the rest is below 2^64.
+    const double high = static_cast<double>(static_cast<uint64_t>(x * 0x1p-64));
+    const double rest = x - high * 0x1p64;
+    acc_ += (static_cast<unsigned __int128>(static_cast<uint64_t>(high)) << 64) + static_cast<uint64_t>(rest);
+  }
+  void add(const ExactSum& other) {
+    acc_ += other.acc_;
+    bad_ = bad_ || other.bad_;
+  }
+  double value() const {
+    return bad_ ? std::numeric_limits<double>::quiet_NaN() : static_cast<double>(acc_) * from_fixed_;
+  }
+
+ private:
+  double to_fixed_, from_fixed_;
+  unsigned __int128 acc_ = 0;
+  bool bad_ = false;
+};
+
+}  // namespace fpk
