@@ -5,8 +5,8 @@
 // bit for bit. The resolution is finer than a double's rounding of the sum (for unit = k_B T, 5e-20 k_B T per
 // term), so nothing is lost against a floating-point sum in a fixed order.
 //
-// Range: a term must be below 2^32 units (4e9 k_B T for one body's kinetic energy); with fewer than 2^31 terms
-// the sum is then below 2^127 and cannot wrap. A term out of range (or NaN, or negative) makes the sum NaN,
+// Range: a term must be below 2^30 units (1e9 k_B T for one body's kinetic energy); with fewer than 2^31 terms
+// the sum is then below 2^125 and cannot wrap. A term out of range (or NaN, or negative) makes the sum NaN,
 // which the guards then report as a non-finite barostat or temperature.
 #pragma once
 
@@ -21,14 +21,15 @@ class ExactSum {
 
   void add(double term) {
     const double x = term * to_fixed_;
-    if (!(x >= 0.0 && x < 0x1p96)) {  // also catches NaN
+    if (!(x >= 0.0 && x < 0x1p94)) {  // also catches NaN; below 2^94, high fits an int64
       bad_ = true;
       return;
     }
-    // x = hi 2^64 + rest with hi = trunc(x / 2^64): both parts are exact in double, the rest is below 2^64.
-    const double high = static_cast<double>(static_cast<uint64_t>(x * 0x1p-64));
-    const double rest = x - high * 0x1p64;
-    acc_ += (static_cast<unsigned __int128>(static_cast<uint64_t>(high)) << 64) + static_cast<uint64_t>(rest);
+    // floor(x) = high 2^32 + low with high = trunc(x 2^-32) < 2^62 and low = trunc(x - high 2^32) < 2^32: every
+    // step is exact in double, and both conversions are the signed ones every x86-64 has in one instruction.
+    const int64_t high = static_cast<int64_t>(x * 0x1p-32);
+    const int64_t low = static_cast<int64_t>(x - static_cast<double>(high) * 0x1p32);
+    acc_ += (static_cast<unsigned __int128>(high) << 32) + static_cast<uint64_t>(low);
   }
   void add(const ExactSum& other) {
     acc_ += other.acc_;

@@ -17,6 +17,8 @@ namespace fpk {
 
 namespace {
 
+constexpr size_t kPrefetchAhead = 16;  // slots or bodies ahead, in the passes that read through a permutation
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -195,6 +197,9 @@ void Simulation::update_spheres(const System& s) {
     // the offsets stay zero), reading the bodies where they are.
     parallel_ranges(pool_.get(), x_.size(), [&](size_t lo, size_t hi) {
       for (size_t j = lo; j < hi; ++j) {
+        // The slots are in cell order, the bodies in id order: the reads jump. Asking for the body a few slots
+        // ahead keeps several misses in flight (10^6 spheres: the bodies are far beyond the caches).
+        if (j + kPrefetchAhead < hi) __builtin_prefetch(&s.bodies[sphere_body_[j + kPrefetchAhead]]);
         const Body& b = s.bodies[sphere_body_[j]];
         const double inv_m = inv_mass_[b.templ];
         x_[j] = b.R.x; y_[j] = b.R.y; z_[j] = b.R.z;
@@ -298,6 +303,7 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
   if (point_bodies_) {  // body i is sphere i, at its centre: the force is its sphere's, the torque zero
     parallel_ranges(pool_.get(), nb, [&](size_t lo, size_t hi) {
       for (size_t i = lo; i < hi; ++i) {
+        if (i + kPrefetchAhead < hi) __builtin_prefetch(&out_.f[3 * size_t{slot_of_[i + kPrefetchAhead]}]);
         const uint32_t j = slot_of_[i];
         loads.force[i] = Vec3(static_cast<double>(out_.fx(j)) * to_force, static_cast<double>(out_.fy(j)) * to_force,
                               static_cast<double>(out_.fz(j)) * to_force);
