@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Runs hard-case scenes for the table of docs/hard-cases.md: per scene the outcome (finished, with T_trans,
+"""Runs hard-case scenes for the table of docs/robustness.md: per scene the outcome (finished, with T_trans,
 T_rot and p* against their targets within 4 error bars + 3% (T) / 2% (p*), as check_targets.py judges; or
 the error that stopped it), the dt, the steps and the wall time.
 
