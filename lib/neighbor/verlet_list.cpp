@@ -341,11 +341,28 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
   for (int a = 0; a < nt; ++a)
     for (int b = 0; b < nt; ++b)
       reach[a * nt + b] = static_cast<int>(std::ceil(std::sqrt(list_cut2_[a * nt + b]) / cell_side));
-  // Where the stencil would cover the box (2 reach + 1 >= cells), every cell is visited once instead (a wider
-  // stencil would visit a cell twice).
+  // Each type's fractional positions and bodies, copied contiguously in the type's cell order: a z column of
+  // a type's cells is then one run of that array, which scan_runs() (the vectorised scan of the main build)
+  // takes whole; its indices are mapped back to slots through type_sorted.
   const double* fx = frac_x_.data();
   const double* fy = frac_y_.data();
   const double* fz = frac_z_.data();
+  std::vector<std::vector<double>> tfx(nt), tfy(nt), tfz(nt);
+  std::vector<std::vector<int32_t>> tbody(nt);
+  for (int t = 0; t < nt; ++t) {
+    const size_t m = type_sorted[t].size();
+    tfx[t].resize(m);
+    tfy[t].resize(m);
+    tfz[t].resize(m);
+    tbody[t].resize(m);
+    for (size_t k = 0; k < m; ++k) {
+      const uint32_t j = type_sorted[t][k];
+      tfx[t][k] = fx[j];
+      tfy[t][k] = fy[j];
+      tfz[t][k] = fz[j];
+      tbody[t][k] = s.body[j];
+    }
+  }
   const int parts = pool ? pool->size() : 1;
   part_neighbours_.resize(parts);
   part_used_.assign(parts, 0);
@@ -353,6 +370,8 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
   auto build_part = [&](int t) {
     std::vector<uint32_t>& out = t == 0 ? neighbours_ : part_neighbours_[t];
     size_t used = 0;
+    constexpr size_t kRuns = 64;
+    SlotRun runs[kRuns];
     const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
     for (size_t i = lo; i < hi; ++i) {
       const int a = s.type[i];
@@ -363,24 +382,54 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
       for (int b = 0; b < nt; ++b) {
         if (per_type[b] == 0 || !searches(a, b)) continue;
         const double cut2 = list_cut2_[a * nt + b];
+        const RunScan run{tfx[b].data(), tfy[b].data(), tfz[b].data(), tbody[b].data(), nullptr, &cut2,
+                          fx[i], fy[i], fz[i], box2, bi};
+        const std::vector<uint32_t>& head = type_head[b];
+        const uint32_t* slot_of_index = type_sorted[b].data();
+        size_t nruns = 0, room = 8;
+        // Scans the runs collected so far and maps their indices to slots (only j > i within one type).
+        auto flush = [&] {
+          if (nruns == 0) return;
+          ensure_room(out, used + room);
+          uint32_t* o = out.data() + used;
+          const size_t m = scan_runs(run, runs, nruns, o);
+          size_t kept = 0;
+          for (size_t q = 0; q < m; ++q) {
+            const uint32_t j = slot_of_index[o[q]];
+            o[kept] = j;
+            kept += a != b || j > i;
+          }
+          used += kept;
+          nruns = 0;
+          room = 8;
+        };
+        auto add_run = [&](size_t k0, size_t k1) {
+          if (k1 <= k0) return;
+          if (nruns == kRuns) flush();
+          runs[nruns++] = SlotRun{k0, k1};
+          room += k1 - k0;
+        };
+        // Where the stencil would cover the box (2 reach + 1 >= cells), every cell is visited once instead (a
+        // wider stencil would visit a cell twice): whole columns.
         const int r = reach[a * nt + b];
         const bool all = 2 * r + 1 >= cells;
         const int from = all ? 0 : -r, to = all ? cells - 1 : r;
         for (int ox = from; ox <= to; ++ox)
-          for (int oy = from; oy <= to; ++oy)
-            for (int oz = from; oz <= to; ++oz) {
-              const int nx = all ? ox : (cx + ox + cells) % cells, ny = all ? oy : (cy + oy + cells) % cells,
-                        nz = all ? oz : (cz + oz + cells) % cells;
-              const size_t c = (static_cast<size_t>(nx) * cells + ny) * cells + nz;
-              const uint32_t k0 = type_head[b][c], k1 = type_head[b][c + 1];
-              ensure_room(out, used + (k1 - k0));
-              for (uint32_t k = k0; k < k1; ++k) {
-                const uint32_t j = type_sorted[b][k];
-                const double r2 = fraction_distance2(fx[i] - fx[j], fy[i] - fy[j], fz[i] - fz[j], box2);
-                out[used] = j;
-                used += (a != b || j > i) & (s.body[j] != bi) & (r2 < cut2);
+          for (int oy = from; oy <= to; ++oy) {
+            const int nx = all ? ox : (cx + ox + cells) % cells, ny = all ? oy : (cy + oy + cells) % cells;
+            const size_t column = (static_cast<size_t>(nx) * cells + ny) * cells;
+            if (all) {
+              add_run(head[column], head[column + cells]);
+            } else if (cz - r >= 0 && cz + r < cells) {  // the column's cells cz - r .. cz + r are one run
+              add_run(head[column + cz - r], head[column + cz + r + 1]);
+            } else {
+              for (int oz = -r; oz <= r; ++oz) {
+                const size_t c = column + (cz + oz + cells) % cells;
+                add_run(head[c], head[c + 1]);
               }
             }
+          }
+        flush();
       }
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global in join_parts
     }

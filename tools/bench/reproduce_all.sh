@@ -26,7 +26,7 @@ apt-get update && apt-get install -y --no-install-recommends g++ cmake make lamm
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2 --target fillerpack_cli fillerpack_bench
 tools/bench/run_all.sh --build build
-tools/bench/side_by_side.sh --lammps-peer "$peer" --build build
+tools/bench/side_by_side.sh --lammps-peer "$peer" --build build --repeat 2
 /usr/bin/python3 tools/bench/dt_sweep.py --build build --scene examples/cubes125.scene --work "$work/cubes"
 /usr/bin/python3 tools/bench/dt_sweep.py --build build --scene examples/cubes125.scene --label cubes125_large_dt \
   --dts 0.03,0.04,0.05,0.06,0.08 --initial-state "$work/cubes/equil.ckpt" --seed 901 --work "$work/cubes_large"
