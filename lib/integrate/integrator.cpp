@@ -1,6 +1,5 @@
 #include "integrate/integrator.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "integrate/exact_sum.h"
