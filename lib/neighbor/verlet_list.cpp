@@ -87,19 +87,25 @@ int VerletList::cells_per_side(double box, size_t n, double range) const {
   return cells < 3 ? 0 : cells;  // fewer than 3: a 27-cell stencil would count pairs twice
 }
 
+namespace {
+// Counting sort of the slots by cell, stable: cell c's slots are sorted[head[c] .. head[c + 1]).
+void sort_by_cell(const std::vector<uint32_t>& cell_of, size_t ncell, std::vector<uint32_t>& head,
+                  std::vector<uint32_t>& sorted) {
+  const size_t n = cell_of.size();
+  head.assign(ncell + 1, 0);
+  for (size_t i = 0; i < n; ++i) ++head[cell_of[i] + 1];
+  for (size_t c = 0; c < ncell; ++c) head[c + 1] += head[c];
+  std::vector<uint32_t> fill(head.begin(), head.end() - 1);
+  sorted.resize(n);
+  for (size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
+}
+}  // namespace
+
 void VerletList::fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const {
   const int cells = g.side;
-  const size_t ncell = static_cast<size_t>(cells) * cells * cells;
-  g.head.assign(ncell + 1, 0);
   g.cell_of.resize(n);
-  g.sorted.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    g.cell_of[i] = cell_index(fx[i], fy[i], fz[i], cells);
-    ++g.head[g.cell_of[i] + 1];
-  }
-  for (size_t c = 0; c < ncell; ++c) g.head[c + 1] += g.head[c];
-  std::vector<uint32_t> fill(g.head.begin(), g.head.end() - 1);
-  for (size_t i = 0; i < n; ++i) g.sorted[fill[g.cell_of[i]]++] = static_cast<uint32_t>(i);
+  for (size_t i = 0; i < n; ++i) g.cell_of[i] = cell_index(fx[i], fy[i], fz[i], cells);
+  sort_by_cell(g.cell_of, static_cast<size_t>(cells) * cells * cells, g.head, g.sorted);
 }
 
 void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order,
@@ -138,11 +144,8 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
       for (size_t k = 0; k < n; ++k) order[k] = static_cast<uint32_t>(k);  // build() reports the sphere
       return;
     }
-  const size_t ncell = static_cast<size_t>(cells) * cells * cells;
-  std::vector<uint32_t> next(ncell + 1, 0);
-  for (size_t i = 0; i < n; ++i) ++next[cell_of[i] + 1];
-  for (size_t c = 0; c < ncell; ++c) next[c + 1] += next[c];
-  for (size_t i = 0; i < n; ++i) order[next[cell_of[i]]++] = static_cast<uint32_t>(i);
+  std::vector<uint32_t> head;
+  sort_by_cell(cell_of, static_cast<size_t>(cells) * cells * cells, head, order);
 }
 
 void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
