@@ -11,9 +11,9 @@ namespace fpk {
 
 namespace {
 
-void barostat_kick(System& s, const Params& p, double pressure, double h) {  // one number: serial
+void barostat_kick(System& s, size_t bodies, const Params& p, double pressure, double h) {  // one number: serial
   if (!p.constant_pressure) return;
-  const double n = static_cast<double>(s.bodies.size());
+  const double n = static_cast<double>(bodies);
   s.eta += h * s.volume() * (pressure - p.pressure) / (p.tau_p * p.tau_p * n * p.kT);
 }
 
@@ -36,11 +36,12 @@ struct Drift {
         flow(h * shrink * det_expm1_over_x(2.0 * (s.eta * h))),  // h sinh(x) / x
         box(s.box * grow),
         wrap(box) {}
-  void apply(Body& b, double inv_m) const {
-    const Vec3 r = grow * b.R + (flow * inv_m) * b.P;
-    b.P = shrink * b.P;
-    b.R = Vec3(wrap(r.x), wrap(r.y), wrap(r.z));
+  void apply(Vec3& R, Vec3& P, double inv_m) const {
+    const Vec3 r = grow * R + (flow * inv_m) * P;
+    P = shrink * P;
+    R = Vec3(wrap(r.x), wrap(r.y), wrap(r.z));
   }
+  void apply(Body& b, double inv_m) const { apply(b.R, b.P, inv_m); }
 };
 
 // 1 / M per template, computed once per pass (the same bits as dividing for every body).
@@ -116,7 +117,7 @@ double verlet_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunc
   const double h = p.dt, half = 0.5 * p.dt;
   if (p.constant_pressure) {
     const double k = cache && cache->step == s.step ? cache->kinetic_x2 : translational_kinetic_x2(s, p.kT, pool);
-    barostat_kick(s, p, (k + loads.virial) / (3.0 * s.volume()), half);
+    barostat_kick(s, s.bodies.size(), p, (k + loads.virial) / (3.0 * s.volume()), half);
   }
   kick_rotate_drift(s, loads, half, h, pool);
   ++s.step;
@@ -124,7 +125,7 @@ double verlet_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunc
   const double kinetic_x2 = kick_and_sum_kinetic(s, loads, half, p.kT, pool);
   if (cache) *cache = KineticCache{s.step, kinetic_x2};
   const double pressure = (kinetic_x2 + loads.virial) / (3.0 * s.volume());
-  barostat_kick(s, p, pressure, half);
+  barostat_kick(s, s.bodies.size(), p, pressure, half);
   return pressure;
 }
 
@@ -137,7 +138,7 @@ double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFu
   kick_linear(s, loads, h, pool);
   const double k_after = translational_kinetic_x2(s, p.kT, pool);
   const double pressure = (0.5 * (k_before + k_after) + loads.virial) / (3.0 * s.volume());
-  barostat_kick(s, p, pressure, h);
+  barostat_kick(s, s.bodies.size(), p, pressure, h);
   for (size_t i = 0; i < s.bodies.size(); ++i) {
     Body& b = s.bodies[i];
     const BodyTemplate& t = s.templates[b.templ];
@@ -159,7 +160,109 @@ double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFu
   return pressure;
 }
 
+// The point-body passes: each is the body loop above with the body's R and P read from and written back to the
+// slot arrays, in the same order of operations.
+struct PointSlot {
+  const PointBodies& b;
+  size_t j;
+  Vec3 R() const { return Vec3(b.x[j], b.y[j], b.z[j]); }
+  Vec3 P() const { return Vec3(b.px[j], b.py[j], b.pz[j]); }
+  void set_R(const Vec3& r) const { b.x[j] = r.x; b.y[j] = r.y; b.z[j] = r.z; }
+  void set_P(const Vec3& p) const { b.px[j] = p.x; b.py[j] = p.y; b.pz[j] = p.z; }
+};
+
+void points_kick_drift(System& s, const PointBodies& b, double half, double h, ThreadPool* pool) {
+  const Drift d(s, h);
+  const std::vector<double> inv_mass = inverse_masses(s);
+  parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
+    for (size_t j = lo; j < hi; ++j) {
+      const PointSlot slot{b, j};
+      Vec3 R = slot.R(), P = slot.P();
+      P += half * b.force(j);
+      d.apply(R, P, inv_mass[b.templ[j]]);
+      slot.set_R(R);
+      slot.set_P(P);
+    }
+  });
+  s.box = d.box;
+}
+
+double points_kick_and_sum_kinetic(const System& s, const PointBodies& b, double half, double kT, ThreadPool* pool) {
+  return sum_over_bodies(b.count, kT, pool, [&](size_t j) {
+    const PointSlot slot{b, j};
+    Vec3 P = slot.P();
+    P += half * b.force(j);
+    slot.set_P(P);
+    return norm2(P) / s.templates[b.templ[j]].mass;
+  });
+}
+
+// points() is asked again after every force evaluation: a neighbour-list rebuild moves the slot arrays.
+double points_verlet_step(System& s, const PointView& points, const Params& p, BodyLoads& loads,
+                          const LoadsFunction& compute_loads, ThreadPool* pool, KineticCache* cache) {
+  const double h = p.dt, half = 0.5 * p.dt;
+  const size_t n = points().count;
+  if (p.constant_pressure) {
+    const double k =
+        cache && cache->step == s.step ? cache->kinetic_x2 : translational_kinetic_x2(points(), s, p.kT, pool);
+    barostat_kick(s, n, p, (k + loads.virial) / (3.0 * s.volume()), half);
+  }
+  points_kick_drift(s, points(), half, h, pool);
+  ++s.step;
+  compute_loads(s, loads);
+  const double kinetic_x2 = points_kick_and_sum_kinetic(s, points(), half, p.kT, pool);
+  if (cache) *cache = KineticCache{s.step, kinetic_x2};
+  const double pressure = (kinetic_x2 + loads.virial) / (3.0 * s.volume());
+  barostat_kick(s, n, p, pressure, half);
+  return pressure;
+}
+
+double points_leapfrog_step(System& s, const PointView& points, const Params& p, BodyLoads& loads,
+                            const LoadsFunction& compute_loads, ThreadPool* pool) {
+  const double h = p.dt;
+  compute_loads(s, loads);
+  const PointBodies b = points();
+  const double k_before = translational_kinetic_x2(b, s, p.kT, pool);
+  parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
+    for (size_t j = lo; j < hi; ++j) {
+      const PointSlot slot{b, j};
+      Vec3 P = slot.P();
+      P += h * b.force(j);
+      slot.set_P(P);
+    }
+  });
+  const double k_after = translational_kinetic_x2(b, s, p.kT, pool);
+  const double pressure = (0.5 * (k_before + k_after) + loads.virial) / (3.0 * s.volume());
+  barostat_kick(s, b.count, p, pressure, h);
+  const Drift d(s, h);
+  const std::vector<double> inv_mass = inverse_masses(s);
+  parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
+    for (size_t j = lo; j < hi; ++j) {
+      const PointSlot slot{b, j};
+      Vec3 R = slot.R(), P = slot.P();
+      d.apply(R, P, inv_mass[b.templ[j]]);
+      slot.set_R(R);
+      slot.set_P(P);
+    }
+  });
+  s.box = d.box;
+  ++s.step;
+  return pressure;
+}
+
 }  // namespace
+
+double translational_kinetic_x2(const PointBodies& b, const System& s, double kT, ThreadPool* pool) {
+  return sum_over_bodies(b.count, kT, pool, [&](size_t j) {
+    return norm2(PointSlot{b, j}.P()) / s.templates[b.templ[j]].mass;
+  });
+}
+
+double advance_points(System& s, const PointView& points, const Params& p, BodyLoads& loads,
+                      const LoadsFunction& compute_loads, ThreadPool* pool, KineticCache* cache) {
+  return p.integrator == Integrator::FinchamLeapfrog ? points_leapfrog_step(s, points, p, loads, compute_loads, pool)
+                                                     : points_verlet_step(s, points, p, loads, compute_loads, pool, cache);
+}
 
 double translational_kinetic_x2(const System& s, double kT, ThreadPool* pool) {
   return sum_over_bodies(s.bodies.size(), kT, pool,

@@ -17,6 +17,7 @@
 // of P and the space-frame angular momentum; Fincham's implicit quaternion step.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -52,6 +53,28 @@ struct KineticCache {
 double translational_kinetic_x2(const System& s, double kT, ThreadPool* pool = nullptr);
 double instantaneous_pressure(const System& s, double virial, double kT, ThreadPool* pool = nullptr);
 
+// Free spheres stored by slot: the compact state of a scene whose every body is one sphere at its centre
+// (sim/simulation.h). Slot j holds a body at (x, y, z)[j] with momentum (px, py, pz)[j] and template templ[j];
+// the force on it is fixed_force[3 j + c] * fixed_to_force, or saved_force[id[j]] while saved_force is not empty
+// (forces carried over by body id: a restart, a relaxation, a thread change). Free spheres never rotate.
+struct PointBodies {
+  double *x, *y, *z, *px, *py, *pz;
+  const int32_t* templ;
+  const uint32_t* id;
+  size_t count;
+  const std::vector<int64_t>* fixed_force;
+  double fixed_to_force;
+  const std::vector<Vec3>* saved_force;
+
+  Vec3 force(size_t j) const {
+    if (!saved_force->empty()) return (*saved_force)[id[j]];
+    if (fixed_force->empty()) return Vec3();  // no forces computed yet (leapfrog computes them first)
+    const int64_t* f = fixed_force->data() + 3 * j;
+    return Vec3(static_cast<double>(f[0]) * fixed_to_force, static_cast<double>(f[1]) * fixed_to_force,
+                static_cast<double>(f[2]) * fixed_to_force);
+  }
+};
+
 // One step of either scheme. For NoSquishVerlet, loads must hold the forces of the
 // current state on entry and hold those of the new state on return. For FinchamLeapfrog
 // they are recomputed at the start. Returns the pressure p(t) the barostat used last.
@@ -61,5 +84,14 @@ double instantaneous_pressure(const System& s, double virial, double kT, ThreadP
 // step of a run, and only to steps of one run.
 double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
                ThreadPool* pool = nullptr, KineticCache* cache = nullptr);
+
+// The same two schemes for free spheres in their compact state: the same operations in the same order on each
+// body, so the same bits as advance() on the same bodies. s holds the box, eta, step and templates (its bodies
+// empty); loads receives the virial and energy (its forces stay empty: they are read through b).
+double translational_kinetic_x2(const PointBodies& b, const System& s, double kT, ThreadPool* pool = nullptr);
+// points() gives the current view of the bodies (asked again after each force evaluation, which may move them).
+using PointView = std::function<PointBodies()>;
+double advance_points(System& s, const PointView& points, const Params& p, BodyLoads& loads,
+                      const LoadsFunction& compute_loads, ThreadPool* pool = nullptr, KineticCache* cache = nullptr);
 
 }  // namespace fpk

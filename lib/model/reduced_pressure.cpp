@@ -21,12 +21,16 @@ void assign_size_volumes(std::vector<BodyTemplate>& templates, const std::vector
 double mean_size_volume(const System& s) {
   std::vector<long long> counts(s.templates.size(), 0);
   for (const Body& b : s.bodies) ++counts[b.templ];
+  return mean_size_volume(s.templates, counts);
+}
+
+double mean_size_volume(const std::vector<BodyTemplate>& templates, const std::vector<long long>& counts) {
   double total = 0.0, weighted = 0.0;
   for (size_t k = 0; k < counts.size(); ++k) {
     if (counts[k] == 0) continue;
-    if (!(s.templates[k].size_volume > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    if (!(templates[k].size_volume > 0.0)) return std::numeric_limits<double>::quiet_NaN();
     total += static_cast<double>(counts[k]);
-    weighted += static_cast<double>(counts[k]) * s.templates[k].size_volume;
+    weighted += static_cast<double>(counts[k]) * templates[k].size_volume;
   }
   return total > 0.0 ? weighted / total : std::numeric_limits<double>::quiet_NaN();
 }

@@ -16,5 +16,7 @@ void assign_size_volumes(std::vector<BodyTemplate>& templates, const std::vector
 // sum_k x_k s_k over the bodies present, summed per template in template order (the scene parser's
 // order, so both give the same bits); NaN if a present template has no size volume.
 double mean_size_volume(const System& s);
+// The same from the number of bodies of each template.
+double mean_size_volume(const std::vector<BodyTemplate>& templates, const std::vector<long long>& counts);
 
 }  // namespace fpk

@@ -44,14 +44,14 @@ inline uint32_t cell_index(double fx, double fy, double fz, int cells) {
   return static_cast<uint32_t>((c[0] * cells + c[1]) * cells + c[2]);
 }
 
-// Makes room for `need` entries in a list piece. The pieces keep their size from build to build, so this grows
-// them rarely; by a quarter, not the doubling of std::vector::resize, because at a million spheres the list is
-// the largest array there is.
+// Makes room for `need` entries in a list piece. The pieces keep their capacity from build to build (the join
+// shrinks the list's size, never its capacity), so this reallocates rarely; by a quarter, not the doubling of
+// std::vector::resize, because at a million spheres the list is the largest array there is, and a reallocation
+// holds the old and the new array at once.
 inline void ensure_room(std::vector<uint32_t>& piece, size_t need) {
   if (piece.size() >= need) return;
-  const size_t len = need + need / 4 + 64;
-  piece.reserve(len);
-  piece.resize(len);
+  if (piece.capacity() < need) piece.reserve(need + need / 4 + 64);
+  piece.resize(piece.capacity());
 }
 
 // box^2 |minimum image of (s_i - s_j)|^2 for wrapped fractional positions (|difference| < 1 per coordinate).

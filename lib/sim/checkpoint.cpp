@@ -96,17 +96,16 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put_u64(sys_.step);
   w.put_double(sys_.box);
   w.put_double(sys_.eta);
-  w.put_u64(sys_.bodies.size());
-  for (size_t i = 0; i < sys_.bodies.size(); ++i) {
-    const Body& b = sys_.bodies[i];
+  w.put_u64(body_count_);
+  for_each_body([&](const Body& b, const Vec3& force, const Vec3& torque) {
     w.put_i32(b.templ);
     put(w, b.R);
     put(w, b.P);
     put(w, b.q);
     put(w, b.pi);
-    put(w, loads_.force[i]);
-    put(w, loads_.torque_of(i));
-  }
+    put(w, force);
+    put(w, torque);
+  });
   w.put_double(loads_.virial);
   w.put_double(loads_.energy);
   w.put_double(last_pressure_);

@@ -160,6 +160,10 @@ double recommended_dt(const System& s, const Params& p) {
   if (!(std::isfinite(p.kT) && p.kT > 0.0)) throw Error("recommended_dt: kT must be finite and > 0");
   const int nt = static_cast<int>(s.types.size());
   std::vector<char> used(nt, 0);
+  if (s.bodies.empty())  // a simulation holds the bodies in its compact state: every template is present
+    for (const BodyTemplate& t : s.templates)
+      for (int ty : t.sphere_types)
+        if (ty >= 0 && ty < nt) used[ty] = 1;
   for (const Body& b : s.bodies) {
     if (b.templ < 0 || b.templ >= static_cast<int>(s.templates.size()))
       throw Error("recommended_dt: body with an unknown template");
@@ -188,6 +192,37 @@ double recommended_dt(const System& s, const Params& p) {
   return dt;
 }
 
+namespace {
+
+// What is not finite about body i, or "" if nothing is.
+std::string body_fault(size_t i, const Vec3& R, const Vec3& P, const Quat& q, const Quat& pi) {
+  const std::string body = "body " + std::to_string(i) + ": ";
+  if (!finite3(R.x, R.y, R.z)) return body + "position is not finite (" + num(R.x) + ", " + num(R.y) + ", " + num(R.z) + ")";
+  if (!finite3(P.x, P.y, P.z)) return body + "momentum is not finite (" + num(P.x) + ", " + num(P.y) + ", " + num(P.z) + ")";
+  if (!(std::isfinite(q.w) && finite3(q.x, q.y, q.z))) return body + "orientation is not finite";
+  if (!(std::isfinite(pi.w) && finite3(pi.x, pi.y, pi.z))) return body + "angular momentum is not finite";
+  return "";
+}
+
+// The shared end of both state guards: find_fault names the first body (by id) that is not finite.
+template <class FindFault>
+void judge_state(bool nonfinite, const System& s, const Params& p, double max_cut, const FindFault& find_fault) {
+  if (nonfinite || !std::isfinite(s.box) || !std::isfinite(s.eta)) {
+    std::string what;
+    if (!std::isfinite(s.box)) what = "the box side is " + num(s.box);
+    else if (!std::isfinite(s.eta)) what = "the barostat variable eta is " + num(s.eta);
+    else what = find_fault();
+    if (what.empty()) what = "the state is not finite";
+    throw GuardError(at_step(s.step) + "guard: " + what + ": the integration diverged; " + remedy(s, p));
+  }
+  if (!(s.box > 2.0 * max_cut))
+    throw GuardError(at_step(s.step) + "the box (side " + std::to_string(s.box) +
+                     ") has shrunk below twice the largest cutoff " + std::to_string(max_cut) +
+                     "; use a larger tau_p or more bodies");
+}
+
+}  // namespace
+
 void guard_state(const System& s, const Params& p, double max_cut, ThreadPool* pool) {
   // A branch-free test per body range decides (independent of the thread count: a logical or); only a
   // failure walks the bodies again to name the culprit.
@@ -204,25 +239,37 @@ void guard_state(const System& s, const Params& p, double max_cut, ThreadPool* p
     }
     if (any) nonfinite.store(true);
   });
-  if (nonfinite.load() || !std::isfinite(s.box) || !std::isfinite(s.eta)) {
+  judge_state(nonfinite.load(), s, p, max_cut, [&] {
     std::string what;
-    if (!std::isfinite(s.box)) what = "the box side is " + num(s.box);
-    else if (!std::isfinite(s.eta)) what = "the barostat variable eta is " + num(s.eta);
     for (size_t i = 0; what.empty() && i < s.bodies.size(); ++i) {
       const Body& b = s.bodies[i];
-      const std::string body = "body " + std::to_string(i) + ": ";
-      if (!finite3(b.R.x, b.R.y, b.R.z)) what = body + "position is not finite (" + num(b.R.x) + ", " + num(b.R.y) + ", " + num(b.R.z) + ")";
-      else if (!finite3(b.P.x, b.P.y, b.P.z)) what = body + "momentum is not finite (" + num(b.P.x) + ", " + num(b.P.y) + ", " + num(b.P.z) + ")";
-      else if (!(std::isfinite(b.q.w) && finite3(b.q.x, b.q.y, b.q.z))) what = body + "orientation is not finite";
-      else if (!(std::isfinite(b.pi.w) && finite3(b.pi.x, b.pi.y, b.pi.z))) what = body + "angular momentum is not finite";
+      what = body_fault(i, b.R, b.P, b.q, b.pi);
     }
-    if (what.empty()) what = "the state is not finite";
-    throw GuardError(at_step(s.step) + "guard: " + what + ": the integration diverged; " + remedy(s, p));
-  }
-  if (!(s.box > 2.0 * max_cut))
-    throw GuardError(at_step(s.step) + "the box (side " + std::to_string(s.box) +
-                     ") has shrunk below twice the largest cutoff " + std::to_string(max_cut) +
-                     "; use a larger tau_p or more bodies");
+    return what;
+  });
+}
+
+void guard_point_state(const PointBodies& b, const System& s, const Params& p, double max_cut, ThreadPool* pool) {
+  std::atomic<bool> nonfinite{false};
+  parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
+    bool any = false;
+    for (size_t j = lo; j < hi; ++j) {
+      const double v[6] = {b.x[j], b.y[j], b.z[j], b.px[j], b.py[j], b.pz[j]};
+      for (double x : v) any |= !std::isfinite(x);
+    }
+    if (any) nonfinite.store(true);
+  });
+  judge_state(nonfinite.load(), s, p, max_cut, [&] {
+    // the slots are in cell order: the body named is the lowest id at fault, as guard_state names it
+    size_t first = b.count;
+    for (size_t j = 0; j < b.count; ++j) {
+      const Vec3 R(b.x[j], b.y[j], b.z[j]), P(b.px[j], b.py[j], b.pz[j]);
+      if (!body_fault(0, R, P, Quat(), Quat()).empty() && (first == b.count || b.id[j] < b.id[first])) first = j;
+    }
+    if (first == b.count) return std::string();
+    return body_fault(b.id[first], Vec3(b.x[first], b.y[first], b.z[first]),
+                      Vec3(b.px[first], b.py[first], b.pz[first]), Quat(), Quat());
+  });
 }
 
 void guard_periodic(const System& s, const Params& p, const ContactScan& scan, const SphereCoords& coords,

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "force/pair_forces.h"
+#include "integrate/integrator.h"
 #include "io/error.h"
 #include "model/system.h"
 #include "neighbor/verlet_list.h"
@@ -91,12 +92,17 @@ bool time_step_too_large(const ContactScan& scan, const Params& p);
 //   k_ab = n_ab (n_ab + 1) kT / l_ab^2,  omega_ab = sqrt(k_ab / mu_ab),
 //   dt = min( kRecommendedOmegaDt / max omega_ab,  kRecommendedDampingDt min mu_ab / kappa ).
 // For sigma = eps = kT = m = 1, n = 12, kappa = 4.5 this is 0.1 / sqrt(312) = 0.00566.
-// Uses only the types that some body contains; throws fpk::Error if the parameters are invalid.
+// Uses only the types that some body contains (every template's, when s.bodies is empty because a
+// simulation holds the bodies in its compact state); throws fpk::Error if the parameters are invalid.
 double recommended_dt(const System& system, const Params& params);
 
 // Every-step guard: throws GuardError if the box side, eta or a body's position, momentum, orientation or
 // angular momentum is not finite, or if the box side is not above 2 x max_cut.
 void guard_state(const System& s, const Params& p, double max_cut, ThreadPool* pool = nullptr);
+
+// guard_state for free spheres in their compact state (integrate/integrator.h), with the same message.
+void guard_point_state(const PointBodies& b, const System& s, const Params& p, double max_cut,
+                       ThreadPool* pool = nullptr);
 
 // Periodic guards (see the top of this file). coords must be the sphere positions of s.
 void guard_periodic(const System& s, const Params& p, const ContactScan& scan, const SphereCoords& coords,

@@ -40,6 +40,7 @@ const RelaxationReport& Simulation::relax_start() {
   if (!relax_.examined) examine_start();
   if (!relax_pending_) return relax_;
   relax_pending_ = false;
+  if (compact_) expand();  // the relaxation runs on the full form of the state
 
   const double f0 = scale_.force_unit;
   ContactScan scan = contact_scan();
@@ -101,6 +102,11 @@ const RelaxationReport& Simulation::relax_start() {
     loads_.virial = 0.0;
   }
   last_pressure_ = instantaneous_pressure(sys_, loads_.virial, par_.kT);
+  if (compactable_) {  // back to the compact state, the forces carried by id
+    configure_slots(/*allow_compact=*/true);
+    update_spheres(sys_);
+    rebuild_neighbours(sys_.box);
+  }
 
   relax_.ran = true;
   relax_.steps = kRelaxSteps;

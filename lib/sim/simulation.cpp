@@ -1,6 +1,7 @@
 #include "sim/simulation.h"
 
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -43,13 +44,22 @@ Simulation::Simulation(System system, Params params) : Simulation(std::move(syst
 Simulation::Simulation(System system, Params params, const BodyLoads* restored)
     : sys_(std::move(system)), par_(std::move(params)) {
   validate();
-  configure();
+  count_bodies();
+  configure_machinery();
+  configure_slots(/*allow_compact=*/true);  // before the list allocates: the bodies are gone by then
   update_spheres(sys_);
   rebuild_neighbours(sys_.box);
+  const bool relax_due = !restored && sys_.step == 0 && examine_start();
+  if (relax_due && compact_) expand();  // the start-up relaxation runs on the full form
   if (restored) {
-    loads_ = *restored;
-  } else if (sys_.step == 0 && examine_start() &&
-             relax_.force_before * scale_.force_unit >= scale_.max_pair_force &&
+    if (compact_) {
+      saved_force_ = restored->force;
+      loads_.virial = restored->virial;
+      loads_.energy = restored->energy;
+    } else {
+      loads_ = *restored;
+    }
+  } else if (relax_due && relax_.force_before * scale_.force_unit >= scale_.max_pair_force &&
              relax_.force_before * kRelaxMinScale <= kRelaxStartForce) {
     // The start overlaps so deeply that its forces do not fit the fixed point, but a relaxation can
     // resolve it: relax_start() computes the forces after it. (Shallower overlaps get their forces here
@@ -58,11 +68,12 @@ Simulation::Simulation(System system, Params params, const BodyLoads* restored)
     loads_.torque.assign(sys_.bodies.size(), Vec3());
   } else if (par_.integrator == Integrator::NoSquishVerlet) {
     compute_loads(sys_, loads_);
-  } else {
+  } else if (!compact_) {  // the compact state reads no forces before the leapfrog computes them
     loads_.force.assign(sys_.bodies.size(), Vec3());
     loads_.torque.assign(sys_.bodies.size(), Vec3());
   }
-  last_pressure_ = instantaneous_pressure(sys_, loads_.virial, par_.kT);
+  last_pressure_ = compact_ ? (translational_kinetic_x2(points(), sys_, par_.kT) + loads_.virial) / (3.0 * sys_.volume())
+                            : instantaneous_pressure(sys_, loads_.virial, par_.kT);
 }
 
 Simulation::~Simulation() = default;
@@ -114,11 +125,38 @@ double Simulation::bh_diameter_of(int type) const {
   return bh_diameter(t.sigma, t.epsilon, pair_exponent(par_, type, type), par_.kT);
 }
 
-void Simulation::configure() {
+void Simulation::count_bodies() {
   const int nt = static_cast<int>(sys_.types.size());
-  std::vector<char> used(nt, 0);
+  used_types_.assign(nt, 0);
+  template_count_.assign(sys_.templates.size(), 0);
+  rot_dof_ = 0;
+  point_bodies_ = true;
+  rigid_offsets_ = false;
+  for (const Body& b : sys_.bodies) {
+    const BodyTemplate& t = sys_.templates[b.templ];
+    ++template_count_[b.templ];
+    for (int ty : t.sphere_types) used_types_[ty] = 1;
+    if (t.rotates()) rot_dof_ += t.rotational_dof();
+    point_bodies_ = point_bodies_ && !t.rotates() && t.positions.size() == 1;
+    rigid_offsets_ = rigid_offsets_ || t.rotates();  // only a rotating body's spheres sit off its centre
+  }
+  body_count_ = sys_.bodies.size();
+  inv_mass_.resize(sys_.templates.size());
+  for (size_t k = 0; k < inv_mass_.size(); ++k) inv_mass_[k] = 1.0 / sys_.templates[k].mass;
+
+  // The compact state keeps one q and pi for all bodies: it needs them all equal, to the bit.
+  auto same_bits = [](const Quat& a, const Quat& b) { return std::memcmp(&a, &b, sizeof(Quat)) == 0; };
+  compactable_ = point_bodies_;
   for (const Body& b : sys_.bodies)
-    for (int ty : sys_.templates[b.templ].sphere_types) used[ty] = 1;
+    compactable_ = compactable_ && same_bits(b.q, sys_.bodies[0].q) && same_bits(b.pi, sys_.bodies[0].pi);
+  velocity_is_momentum_ = compactable_;
+  for (size_t k = 0; k < inv_mass_.size(); ++k)
+    velocity_is_momentum_ = velocity_is_momentum_ && (template_count_[k] == 0 || inv_mass_[k] == 1.0);
+}
+
+void Simulation::configure_machinery() {
+  const int nt = static_cast<int>(sys_.types.size());
+  const std::vector<char>& used = used_types_;
 
   double d_max = 0.0, l_min = std::numeric_limits<double>::infinity();
   for (int t = 0; t < nt; ++t) {
@@ -151,7 +189,50 @@ void Simulation::configure() {
           "system: box side " + std::to_string(sys_.box) + " must exceed twice the largest cutoff " +
               std::to_string(list_.max_cut()) + " (minimum image)");
   pool_ = std::make_unique<ThreadPool>(par_.threads);
+}
 
+namespace {
+
+template <class T>
+void release(std::vector<T>& v) { std::vector<T>().swap(v); }
+
+}  // namespace
+
+void Simulation::configure_slots(bool allow_compact) {
+  compact_ = allow_compact && compactable_;
+  if (compact_) {
+    const size_t n = sys_.bodies.size();
+    slot_id_.resize(n);
+    sphere_type_.resize(n);
+    slot_template_.resize(n);
+    for (std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_}) v->resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      const Body& b = sys_.bodies[i];
+      slot_id_[i] = static_cast<uint32_t>(i);
+      sphere_type_[i] = sys_.templates[b.templ].sphere_types[0];
+      slot_template_[i] = b.templ;
+      x_[i] = b.R.x; y_[i] = b.R.y; z_[i] = b.R.z;
+      px_[i] = b.P.x; py_[i] = b.P.y; pz_[i] = b.P.z;
+    }
+    point_q_ = sys_.bodies[0].q;
+    point_pi_ = sys_.bodies[0].pi;
+    if (!loads_.force.empty()) saved_force_ = std::move(loads_.force);  // forces by id, until the next evaluation
+    release(loads_.force);
+    release(loads_.torque);
+    release(sys_.bodies);
+    for (std::vector<double>* v : {&ox_, &oy_, &oz_}) release(*v);
+    if (velocity_is_momentum_)
+      for (std::vector<double>* v : {&vx_, &vy_, &vz_}) release(*v);
+    else
+      for (std::vector<double>* v : {&vx_, &vy_, &vz_}) v->assign(n, 0.0);
+    release(sphere_body_);
+    release(slot_of_);
+    release(body_first_);
+    return;
+  }
+  for (std::vector<double>* v : {&px_, &py_, &pz_}) release(*v);
+  release(slot_template_);
+  release(saved_force_);
   sphere_body_.clear();
   sphere_type_.clear();
   body_first_.clear();
@@ -163,19 +244,10 @@ void Simulation::configure() {
     }
   }
   body_first_.push_back(static_cast<uint32_t>(sphere_body_.size()));
-  inv_mass_.resize(sys_.templates.size());
-  for (size_t k = 0; k < inv_mass_.size(); ++k) inv_mass_[k] = 1.0 / sys_.templates[k].mass;
   const size_t n = sphere_body_.size();
   slot_id_.resize(n);
   slot_of_.resize(n);
   for (size_t i = 0; i < n; ++i) slot_id_[i] = slot_of_[i] = static_cast<uint32_t>(i);
-  point_bodies_ = true;
-  rigid_offsets_ = false;
-  for (const Body& b : sys_.bodies) {
-    const BodyTemplate& t = sys_.templates[b.templ];
-    point_bodies_ = point_bodies_ && !t.rotates() && t.positions.size() == 1;
-    rigid_offsets_ = rigid_offsets_ || t.rotates();  // only a rotating body's spheres sit off its centre
-  }
   for (std::vector<double>* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) v->assign(n, 0.0);
   for (std::vector<double>* v : {&ox_, &oy_, &oz_}) {  // all zero unless some body rotates: not stored then
     v->assign(rigid_offsets_ ? n : 0, 0.0);
@@ -186,12 +258,92 @@ void Simulation::configure() {
 void Simulation::set_threads(int threads) {
   require(threads >= 1 && threads <= 1024, "threads: must be in 1..1024, got " + std::to_string(threads));
   par_.threads = threads;
-  configure();
+  // The compact state's forces are by slot, and the rebuild below moves the slots: carry them by id.
+  if (compact_ && saved_force_.empty() && !out_.f.empty()) saved_force_ = point_forces_by_id();
+  configure_machinery();
   update_spheres(sys_);
   rebuild_neighbours(sys_.box);
 }
 
+void Simulation::expand() {
+  std::vector<Vec3> force = point_forces_by_id();
+  system();  // materialises sys_.bodies
+  configure_slots(/*allow_compact=*/false);
+  loads_.force = std::move(force);
+  loads_.torque.clear();
+  update_spheres(sys_);
+  rebuild_neighbours(sys_.box);
+}
+
+PointBodies Simulation::points() {
+  return {x_.data(), y_.data(), z_.data(), px_.data(), py_.data(), pz_.data(), slot_template_.data(),
+          slot_id_.data(), slot_id_.size(), &out_.f, scale_.fixed_to_force, &saved_force_};
+}
+
+void Simulation::for_each_body(const std::function<void(const Body&, const Vec3&, const Vec3&)>& fn) const {
+  if (!compact_) {
+    for (size_t i = 0; i < sys_.bodies.size(); ++i)
+      fn(sys_.bodies[i], i < loads_.force.size() ? loads_.force[i] : Vec3(), loads_.torque_of(i));
+    return;
+  }
+  const size_t n = slot_id_.size();
+  std::vector<uint32_t> slot_of(n);
+  for (size_t j = 0; j < n; ++j) slot_of[slot_id_[j]] = static_cast<uint32_t>(j);
+  const PointBodies b = const_cast<Simulation*>(this)->points();  // read only
+  for (size_t id = 0; id < n; ++id) {
+    const size_t j = slot_of[id];
+    const Body body{slot_template_[j], Vec3(x_[j], y_[j], z_[j]), Vec3(px_[j], py_[j], pz_[j]), point_q_, point_pi_};
+    fn(body, b.force(j), Vec3());
+  }
+}
+
+std::vector<Vec3> Simulation::point_forces_by_id() const {
+  std::vector<Vec3> f(body_count_);
+  const PointBodies b = const_cast<Simulation*>(this)->points();  // read only
+  for (size_t j = 0; j < b.count; ++j) f[b.id[j]] = b.force(j);
+  return f;
+}
+
+const System& Simulation::system() const {
+  if (compact_ && sys_.bodies.size() != body_count_) {
+    sys_.bodies.resize(body_count_);
+    for (size_t j = 0; j < slot_id_.size(); ++j)
+      sys_.bodies[slot_id_[j]] =
+          Body{slot_template_[j], Vec3(x_[j], y_[j], z_[j]), Vec3(px_[j], py_[j], pz_[j]), point_q_, point_pi_};
+  }
+  return sys_;
+}
+
+size_t Simulation::state_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  size_t total = bytes(sys_.bodies) + bytes(loads_.force) + bytes(loads_.torque) + bytes(saved_force_) + bytes(out_.f);
+  for (const std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_, &vx_, &vy_, &vz_, &ox_, &oy_, &oz_})
+    total += bytes(*v);
+  for (const std::vector<int32_t>* v : {&sphere_body_, &sphere_type_, &slot_template_}) total += bytes(*v);
+  for (const std::vector<uint32_t>* v : {&slot_id_, &slot_of_, &body_first_}) total += bytes(*v);
+  return total;
+}
+
+const BodyLoads& Simulation::loads() const {
+  if (!compact_) return loads_;
+  loads_view_.force = point_forces_by_id();
+  loads_view_.torque.clear();
+  loads_view_.virial = loads_.virial;
+  loads_view_.energy = loads_.energy;
+  return loads_view_;
+}
+
 void Simulation::update_spheres(const System& s) {
+  if (compact_) {  // the positions are the slot arrays themselves; v = P / M unless that is P's bits
+    if (velocity_is_momentum_) return;
+    parallel_ranges(pool_.get(), x_.size(), [&](size_t lo, size_t hi) {
+      for (size_t j = lo; j < hi; ++j) {
+        const double inv_m = inv_mass_[slot_template_[j]];
+        vx_[j] = inv_m * px_[j]; vy_[j] = inv_m * py_[j]; vz_[j] = inv_m * pz_[j];
+      }
+    });
+    return;
+  }
   if (point_bodies_) {
     // Every body is one sphere at its centre: walk the slots (each thread writes its own contiguous range;
     // the offsets stay zero), reading the bodies where they are.
@@ -242,7 +394,9 @@ void Simulation::update_spheres(const System& s) {
 void Simulation::compute_loads(const System& s, BodyLoads& loads) { compute_loads_with(s, loads, forces_, par_.seed); }
 
 SphereCoords Simulation::coords() const {
-  return {x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size(), slot_id_.data()};
+  // A point body's id is its sphere's id: the ids serve as body numbers (they are below 2^31, see validate()).
+  const int32_t* body = compact_ ? reinterpret_cast<const int32_t*>(slot_id_.data()) : sphere_body_.data();
+  return {x_.data(), y_.data(), z_.data(), body, sphere_type_.data(), x_.size(), slot_id_.data()};
 }
 
 void Simulation::rebuild_neighbours(double box) {
@@ -260,23 +414,25 @@ void Simulation::rebuild_neighbours(double box) {
       v.swap(tmp);
     };
     std::vector<double> tmp;
-    for (std::vector<double>* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) permute(*v, tmp);
-    if (rigid_offsets_)  // otherwise every offset is zero
-      for (std::vector<double>* v : {&ox_, &oy_, &oz_}) permute(*v, tmp);
+    for (std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_, &vx_, &vy_, &vz_, &ox_, &oy_, &oz_})
+      if (v->size() == n) permute(*v, tmp);  // the arrays this form of the state keeps (see configure_slots)
     std::vector<int32_t> itmp;
-    for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_}) permute(*v, itmp);
+    for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_, &slot_template_})
+      if (v->size() == n) permute(*v, itmp);
     std::vector<uint32_t> ids;
     permute(slot_id_, ids);
-    parallel_ranges(pool_.get(), n, [&](size_t lo, size_t hi) {
-      for (size_t k = lo; k < hi; ++k) slot_of_[slot_id_[k]] = static_cast<uint32_t>(k);
-    });
+    if (!compact_)
+      parallel_ranges(pool_.get(), n, [&](size_t lo, size_t hi) {
+        for (size_t k = lo; k < hi; ++k) slot_of_[slot_id_[k]] = static_cast<uint32_t>(k);
+      });
   }
   list_.build(coords(), box, pool_.get());
 }
 
 void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForces& forces, uint64_t seed) {
-  if (par_.guards) {
-    guard_state(s, par_, list_.max_cut(), pool_.get());  // before the neighbour list sees a non-finite position
+  if (par_.guards) {  // before the neighbour list sees a non-finite position
+    if (compact_) guard_point_state(points(), s, par_, list_.max_cut(), pool_.get());
+    else guard_state(s, par_, list_.max_cut(), pool_.get());
   } else if (!(s.box > 2.0 * list_.max_cut())) {  // the message is only built when it is needed
     throw GuardError("step " + std::to_string(s.step) + ": the box (side " + std::to_string(s.box) +
                      ") has shrunk below twice the largest cutoff " + std::to_string(list_.max_cut()) +
@@ -290,11 +446,20 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
   const SphereCoords coords = this->coords();
   times_.neighbour += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), vx_.data(), vy_.data(), vz_.data(), rigid_offsets_,
+  const bool v_is_p = compact_ && velocity_is_momentum_;
+  PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), v_is_p ? px_.data() : vx_.data(),
+                v_is_p ? py_.data() : vy_.data(), v_is_p ? pz_.data() : vz_.data(), rigid_offsets_,
                 s.box, s.step, seed};
   forces.compute(in, list_, *pool_, out_);
   times_.pair += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
+  loads.virial = static_cast<double>(out_.virial) * scale_.fixed_to_energy;
+  loads.energy = par_.compute_energy ? static_cast<double>(out_.energy) * scale_.fixed_to_energy
+                                     : std::numeric_limits<double>::quiet_NaN();
+  if (compact_) {  // the integrator reads the forces from out_ (PointBodies)
+    release(saved_force_);
+    return;
+  }
 
   const size_t nb = s.bodies.size();
   loads.force.resize(nb);
@@ -333,17 +498,20 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
     });
   }
   times_.loads += seconds_since(t0);
-  loads.virial = static_cast<double>(out_.virial) * scale_.fixed_to_energy;
-  loads.energy = par_.compute_energy ? static_cast<double>(out_.energy) * scale_.fixed_to_energy
-                                     : std::numeric_limits<double>::quiet_NaN();
 }
 
 void Simulation::step() {
   if (sys_.step == 0 && (!relax_.examined || relax_pending_)) relax_start();
   if (!compression_.planned) plan_compression_now();
+  if (compact_) {  // the bodies system() or loads() built are out of date after this step
+    release(sys_.bodies);
+    release(loads_view_.force);
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  last_pressure_ = advance(sys_, step_params(par_, compression_, sys_.step, step_par_), loads_,
-                           [this](const System& s, BodyLoads& l) { compute_loads(s, l); }, pool_.get(), &kinetic_cache_);
+  const Params& p = step_params(par_, compression_, sys_.step, step_par_);
+  const LoadsFunction loads_fn = [this](const System& s, BodyLoads& l) { compute_loads(s, l); };
+  last_pressure_ = compact_ ? advance_points(sys_, [this] { return points(); }, p, loads_, loads_fn, pool_.get(), &kinetic_cache_)
+                            : advance(sys_, p, loads_, loads_fn, pool_.get(), &kinetic_cache_);
   if (par_.guards && sys_.step % kGuardEvery == 0 && sys_.step > kGuardSettleSteps) {
     const auto tg = std::chrono::steady_clock::now();
     check_guards();
@@ -381,13 +549,8 @@ void Simulation::check_guards() {
   ContactScan scan = contacts_at_last_forces();
   if (out_.min_r2.empty() || time_step_too_large(scan, par_)) scan = contact_scan();
   const Observables o = observables();
-  const int nb = static_cast<int>(sys_.bodies.size());
-  int rot_dof = 0;
-  for (const Body& b : sys_.bodies) {
-    const BodyTemplate& t = sys_.templates[b.templ];
-    if (t.rotates()) rot_dof += t.rotational_dof();
-  }
-  guard_periodic(sys_, par_, scan, coords(), o.temperature_trans, 3 * nb - 3, o.temperature_rot, rot_dof);
+  const int nb = static_cast<int>(body_count_);
+  guard_periodic(sys_, par_, scan, coords(), o.temperature_trans, 3 * nb - 3, o.temperature_rot, rot_dof_);
 }
 
 Observables Simulation::observables() const {
@@ -399,18 +562,21 @@ Observables Simulation::observables() const {
   // Sums that do not depend on the order of the bodies: exact kinetic sums (integrate/exact_sum.h), and the
   // particle volume as count x volume per template.
   ExactSum trans(par_.kT), rot(par_.kT);
-  std::vector<size_t> count(sys_.templates.size(), 0);
-  int rot_dof = 0;
-  for (const Body& b : sys_.bodies) {
-    const BodyTemplate& t = sys_.templates[b.templ];
-    ++count[b.templ];
-    trans.add(norm2(b.P) / t.mass);
-    if (t.rotates()) {
-      const Vec3 L = body_angular_momentum(b);
-      rot.add(dot(L, angular_velocity(L, t.inertia)));
-      rot_dof += t.rotational_dof();
+  if (compact_) {
+    for (size_t j = 0; j < px_.size(); ++j)
+      trans.add(norm2(Vec3(px_[j], py_[j], pz_[j])) / sys_.templates[slot_template_[j]].mass);
+  } else {
+    for (const Body& b : sys_.bodies) {
+      const BodyTemplate& t = sys_.templates[b.templ];
+      trans.add(norm2(b.P) / t.mass);
+      if (t.rotates()) {
+        const Vec3 L = body_angular_momentum(b);
+        rot.add(dot(L, angular_velocity(L, t.inertia)));
+      }
     }
   }
+  const int rot_dof = rot_dof_;
+  const std::vector<long long>& count = template_count_;
   double vp = 0.0;
   bool volumes_known = true;
   for (size_t k = 0; k < count.size(); ++k) {
@@ -420,12 +586,12 @@ Observables Simulation::observables() const {
   }
   const double k_trans2 = trans.value(), k_rot2 = rot.value();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double nb = static_cast<double>(sys_.bodies.size());
+  const double nb = static_cast<double>(body_count_);
   o.packing_fraction = volumes_known ? vp / o.volume : nan;
   o.temperature_trans = nb > 1 ? k_trans2 / (3.0 * nb - 3.0) : nan;
   o.temperature_rot = rot_dof > 0 ? k_rot2 / rot_dof : nan;
   o.pressure = last_pressure_;
-  o.p_star = last_pressure_ / par_.kT * mean_size_volume(sys_);
+  o.p_star = last_pressure_ / par_.kT * mean_size_volume(sys_.templates, template_count_);
   o.kinetic = 0.5 * (k_trans2 + k_rot2);
   o.potential = par_.compute_energy ? loads_.energy : nan;
   o.virial = loads_.virial;
@@ -441,15 +607,13 @@ uint64_t Simulation::state_hash() const {
   h.add_u64(sys_.step);
   h.add_double(sys_.box);
   h.add_double(sys_.eta);
-  for (const Body& b : sys_.bodies) {
+  for_each_body([&](const Body& b, const Vec3&, const Vec3&) {
     for (double v : {b.R.x, b.R.y, b.R.z, b.P.x, b.P.y, b.P.z, b.q.w, b.q.x, b.q.y, b.q.z, b.pi.w, b.pi.x, b.pi.y, b.pi.z})
       h.add_double(v);
-  }
-  for (size_t i = 0; i < loads_.force.size(); ++i) {
-    const Vec3 torque = loads_.torque_of(i);
-    for (double v : {loads_.force[i].x, loads_.force[i].y, loads_.force[i].z, torque.x, torque.y, torque.z})
-      h.add_double(v);
-  }
+  });
+  for_each_body([&](const Body&, const Vec3& force, const Vec3& torque) {
+    for (double v : {force.x, force.y, force.z, torque.x, torque.y, torque.z}) h.add_double(v);
+  });
   h.add_double(loads_.virial);
   return h.value();
 }

@@ -85,7 +85,16 @@ class Simulation {
   // fpk::recommended_dt for this simulation's system and parameters.
   double recommended_dt() const;
 
-  const System& system() const { return sys_; }
+  // The state. A free-sphere scene keeps its bodies in a compact form (see compact_ below); then this builds
+  // System::bodies, in id order, on each call after a step, and the next step drops them again: keep the
+  // reference, not a copy of the bodies across steps. Not thread-safe (no Simulation call is).
+  const System& system() const;
+  size_t body_count() const { return body_count_; }
+  size_t sphere_count() const { return slot_id_.size(); }
+  // True while the bodies are held in the compact state of free spheres (see compact_ below).
+  bool compact_state() const { return compact_; }
+  // Bytes held by the state arrays: bodies, slot arrays, forces (not the neighbour list or the thread buffers).
+  size_t state_bytes() const;
   const Params& params() const { return par_; }
   Observables observables() const;
   uint64_t state_hash() const;
@@ -94,7 +103,8 @@ class Simulation {
   double bh_diameter_of(int type) const;
   const FixedPointScale& fixed_point_scale() const { return scale_; }
   const VerletList& neighbour_list() const { return list_; }
-  const BodyLoads& loads() const { return loads_; }
+  // Forces and torques on the bodies at the last force evaluation, by body id (built on demand, like system()).
+  const BodyLoads& loads() const;
   // Fixed-point forces on the sphere slots at the last force evaluation; slot_ids()[k] is the sphere in slot k.
   const PairOutputs& sphere_forces() const { return out_; }
   const std::vector<uint32_t>& slot_ids() const { return slot_id_; }
@@ -112,7 +122,14 @@ class Simulation {
  private:
   Simulation(System system, Params params, const BodyLoads* restored);
   void validate() const;
-  void configure();
+  void count_bodies();         // what the bodies are made of: the types in use, bodies per template
+  void configure_machinery();  // cutoffs, fixed-point scale, pair forces, neighbour list, threads
+  void configure_slots(bool allow_compact);  // the slot arrays from sys_.bodies, in id order
+  void expand();               // compact -> sys_.bodies and the full slot arrays (for the start-up relaxation)
+  PointBodies points();
+  // Calls fn(body, force, torque) for every body in id order, in either form of the state.
+  void for_each_body(const std::function<void(const Body&, const Vec3&, const Vec3&)>& fn) const;
+  std::vector<Vec3> point_forces_by_id() const;
   void update_spheres(const System& s);
   void compute_loads(const System& s, BodyLoads& loads);
   void compute_loads_with(const System& s, BodyLoads& loads, PairForces& forces, uint64_t seed);
@@ -121,14 +138,15 @@ class Simulation {
   SphereCoords coords() const;
   void rebuild_neighbours(double box);  // sorts the slots by cell, then builds the Verlet list
 
-  System sys_;
+  mutable System sys_;  // mutable: system() materialises the compact state's bodies into it
   Params par_;
   FixedPointScale scale_;
   std::unique_ptr<ThreadPool> pool_;
   VerletList list_;
   PairForces forces_;
   PairOutputs out_;
-  BodyLoads loads_;
+  BodyLoads loads_;  // compact: only the virial and energy (the forces are out_'s, or saved_force_)
+  mutable BodyLoads loads_view_;  // loads() of the compact state
   double last_pressure_ = 0.0;
   RelaxationReport relax_;
   CompressionPlan compression_;  // sim/compression.cpp; in the checkpoint
@@ -146,6 +164,24 @@ class Simulation {
   std::vector<int32_t> sphere_body_, sphere_type_;
   std::vector<double> x_, y_, z_, ox_, oy_, oz_, vx_, vy_, vz_;
   bool point_bodies_ = false;  // every body is a single sphere at its centre (the offsets stay zero)
+
+  // The compact state of a free-sphere scene (every body one sphere at its centre, all with the same q and pi):
+  // x_ y_ z_ are the bodies' R and px_ py_ pz_ their P, by slot; sys_.bodies is empty (but for system()), as
+  // are body_first_, sphere_body_ and slot_of_ (a point body's id is its sphere's id). The integrator reads the
+  // forces from out_ (advance_points). At 10^6 spheres this halves the memory, and no pass reads through a
+  // permutation; the results are the same bits as the full form's.
+  bool compact_ = false;
+  bool compactable_ = false;          // the scene's bodies allow the compact state
+  bool velocity_is_momentum_ = false; // compact and every template's 1 / M is exactly 1: v = 1 * P, vx_ is px_
+  std::vector<double> px_, py_, pz_;
+  std::vector<int32_t> slot_template_;
+  Quat point_q_, point_pi_;           // every body's q and pi (they never change for a free sphere)
+  std::vector<Vec3> saved_force_;     // compact: forces by body id while out_ does not hold them (see PointBodies)
+
+  std::vector<char> used_types_;          // some body has a sphere of this type
+  std::vector<long long> template_count_; // bodies per template
+  size_t body_count_ = 0;
+  int rot_dof_ = 0;                       // rotational degrees of freedom of all bodies
   bool rigid_offsets_ = true;  // some body rotates, so some sphere may sit off its centre (the virial needs them)
 };
 

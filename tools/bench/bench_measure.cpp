@@ -6,8 +6,8 @@ namespace bench {
 
 BenchResult measure(fpk::Simulation& sim, uint64_t warmup, uint64_t steps) {
   BenchResult r;
-  r.spheres = sim.system().sphere_count();
-  r.bodies = sim.system().bodies.size();
+  r.spheres = sim.sphere_count();
+  r.bodies = sim.body_count();
   r.threads = sim.params().threads;
   r.warmup = warmup;
   r.steps = steps;
@@ -36,6 +36,7 @@ BenchResult measure(fpk::Simulation& sim, uint64_t warmup, uint64_t steps) {
   r.outside_us = r.wall_s * per_step_us - total_us;
   r.rebuilds_per_1000 = 1000.0 * static_cast<double>(builds1 - builds0) / static_cast<double>(steps);
 
+  r.pairs_per_sphere = static_cast<double>(sim.neighbour_list().pair_count()) / static_cast<double>(r.spheres);
   const fpk::Observables o = sim.observables();
   r.packing_fraction = o.packing_fraction;
   r.temperature_trans = o.temperature_trans;

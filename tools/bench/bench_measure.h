@@ -20,6 +20,7 @@ struct BenchResult {
   double pair_us = 0.0, neighbour_us = 0.0, loads_us = 0.0, guards_us = 0.0, integrator_us = 0.0;
   double outside_us = 0.0;  // wall time per step outside Simulation::step (the run loop itself)
   double rebuilds_per_1000 = 0.0;
+  double pairs_per_sphere = 0.0;  // in the neighbour list at the end (within r_c + skin)
   double packing_fraction = 0.0, temperature_trans = 0.0;
   uint64_t peak_rss_bytes = 0;
 

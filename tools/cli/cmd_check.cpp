@@ -100,7 +100,7 @@ void print_cutoffs(const fpk::Scene& sc, const fpk::Simulation& sim, const Shown
 
 void print_neighbours_and_memory(const fpk::Simulation& sim) {
   const fpk::VerletList& list = sim.neighbour_list();
-  const size_t n = sim.system().sphere_count();
+  const size_t n = sim.sphere_count();
   std::vector<uint32_t> per(n, 0);
   const std::vector<uint32_t>& off = list.offsets();
   const std::vector<uint32_t>& nb = list.neighbours();
@@ -127,11 +127,10 @@ void print_neighbours_and_memory(const fpk::Simulation& sim) {
                 dense_pairs);
   }
 
-  // Sizes of the arrays a Simulation holds, from its layout (simulation.h, pair_forces.h, verlet_list.h).
-  const double nb_bodies = static_cast<double>(sim.system().bodies.size());
+  // The state as the Simulation holds it; the list and the thread buffers from their layout (verlet_list.h,
+  // pair_forces.h).
   const double ns = static_cast<double>(n);
-  const double state = nb_bodies * (sizeof(fpk::Body) + 2 * 3 * sizeof(double) + sizeof(uint32_t)) +
-                       ns * (9 * sizeof(double) + 2 * sizeof(int32_t) + 3 * sizeof(int64_t));
+  const double state = static_cast<double>(sim.state_bytes());
   const double pairs = std::max(static_cast<double>(list.pair_count()), dense_pairs);
   const double neighbours = pairs * sizeof(uint32_t) + (ns + 1) * sizeof(uint32_t) + ns * 3 * sizeof(double);
   const double per_thread = static_cast<double>(sim.params().threads) * ns * 3 * sizeof(int64_t);

@@ -125,7 +125,7 @@ void print_summary(const fpk::Scene& sc, const fpk::Simulation& sim, const RunPl
   std::printf("  state hash %016llx at step %llu\n", static_cast<unsigned long long>(r.hash),
               static_cast<unsigned long long>(r.step));
   std::printf("  wall time %.2f s for %llu steps: %.0f steps/s, %.3g sphere-steps/s\n", secs,
-              static_cast<unsigned long long>(r.steps_run), rate, rate * static_cast<double>(sim.system().sphere_count()));
+              static_cast<unsigned long long>(r.steps_run), rate, rate * static_cast<double>(sim.sphere_count()));
 }
 
 void write_results(const std::string& path, const fpk::Scene& sc, const fpk::Simulation& sim, const RunSummary& r) {
