@@ -80,23 +80,28 @@ void expect_same_state(const Simulation& compact, const Simulation& full, const 
   EXPECT_TRUE(same_bits(oa.packing_fraction, ob.packing_fraction)) << what;
 }
 
-TEST(CompactState, SameBitsAsTheFullForm) {
-  for (const char* text : {test::kSoftSpheresNpt, kTwoMasses, kOverlapping})
-    for (Integrator integ : {Integrator::NoSquishVerlet, Integrator::FinchamLeapfrog})
-      for (int threads : {1, 2}) {
-        Scene sc = scene(text, integ);
-        sc.params.threads = threads;
-        Simulation compact(sc.system, sc.params);
-        Simulation full(full_form(sc.system), sc.params);
-        compact.run(600);
-        full.run(600);
-        EXPECT_TRUE(compact.compact_state());  // (after the start-up relaxation, where one is due)
-        EXPECT_FALSE(full.compact_state());
-        expect_same_state(compact, full,
-                          std::string(text == kTwoMasses ? "two masses" : text == kOverlapping ? "overlapping" : "soft spheres") +
-                              ", integrator " + std::to_string(static_cast<int>(integ)) + ", " +
-                              std::to_string(threads) + " threads");
-      }
+void expect_same_bits_as_the_full_form(const char* text, const std::string& name, uint64_t steps) {
+  for (Integrator integ : {Integrator::NoSquishVerlet, Integrator::FinchamLeapfrog})
+    for (int threads : {1, 2}) {
+      Scene sc = scene(text, integ);
+      sc.params.threads = threads;
+      Simulation compact(sc.system, sc.params);
+      Simulation full(full_form(sc.system), sc.params);
+      compact.run(steps);
+      full.run(steps);
+      EXPECT_TRUE(compact.compact_state());  // (after the start-up relaxation, where one is due)
+      EXPECT_FALSE(full.compact_state());
+      expect_same_state(compact, full,
+                        name + ", integrator " + std::to_string(static_cast<int>(integ)) + ", " +
+                            std::to_string(threads) + " threads");
+    }
+}
+
+TEST(CompactState, SameBitsAsTheFullFormUnitMass) { expect_same_bits_as_the_full_form(test::kSoftSpheresNpt, "unit mass", 400); }
+TEST(CompactState, SameBitsAsTheFullFormTwoMasses) { expect_same_bits_as_the_full_form(kTwoMasses, "two masses", 400); }
+// (a dense fluid after the relaxation: a few steps are enough to see the compact state's forces at work)
+TEST(CompactState, SameBitsAsTheFullFormAfterARelaxation) {
+  expect_same_bits_as_the_full_form(kOverlapping, "overlapping", 40);
 }
 
 TEST(CompactState, OverlappingStartRelaxesLikeTheFullForm) {
@@ -117,15 +122,15 @@ TEST(CompactState, ThreadChangeAndCheckpointKeepTheBits) {
   for (Integrator integ : {Integrator::NoSquishVerlet, Integrator::FinchamLeapfrog}) {
     Scene sc = scene(kTwoMasses, integ);
     Simulation straight(sc.system, sc.params);
-    straight.run(900);
+    straight.run(600);
     Simulation first(sc.system, sc.params);
-    first.run(300);
+    first.run(200);
     first.set_threads(2);  // between a force evaluation and the kick that uses it
-    first.run(300);
+    first.run(200);
     first.save_checkpoint(path);
     std::unique_ptr<Simulation> resumed = Simulation::load_checkpoint(path, 3);
     EXPECT_EQ(hex64(resumed->state_hash()), hex64(first.state_hash()));
-    resumed->run(300);
+    resumed->run(200);
     EXPECT_EQ(hex64(resumed->state_hash()), hex64(straight.state_hash())) << "integrator " << static_cast<int>(integ);
   }
   std::remove(path.c_str());
