@@ -28,13 +28,18 @@ double min_image(double dx, double box) { return dx - box * std::floor(dx / box 
 // Placed spheres in a cell grid of cells at least as wide as the largest clearance, so a trial sphere
 // only meets the 27 cells around its own. Too small a box for 3 cells per side: one cell, every pair.
 // At most about two cells per sphere: a dilute start in a huge box gets coarser cells, not a huge grid.
+// Each cell is a linked list through the spheres (head_, next_): 4 bytes per cell and per sphere, where a vector
+// per cell cost about 80 bytes per sphere, the largest transient of a 10^6-sphere start.
 class PlacedSpheres {
  public:
   PlacedSpheres(double box, double widest, size_t spheres) : box_(box) {
     const double cells = std::floor(box / widest);
     n_ = cells >= 3.0 ? static_cast<int>(std::min(cells, 1024.0)) : 1;
     while (n_ > 3 && static_cast<double>(n_) * n_ * n_ > 2.0 * static_cast<double>(spheres) + 27.0) --n_;
-    cells_.resize(static_cast<size_t>(n_) * n_ * n_);
+    head_.assign(static_cast<size_t>(n_) * n_ * n_, kNone);
+    next_.reserve(spheres);
+    pos_.reserve(spheres);
+    type_.reserve(spheres);
   }
 
   // Whether a sphere of type t at p keeps its clearance from every placed sphere.
@@ -44,7 +49,7 @@ class PlacedSpheres {
     for (int i = -reach; i <= reach; ++i)
       for (int j = -reach; j <= reach; ++j)
         for (int k = -reach; k <= reach; ++k)
-          for (uint32_t s : cells_[index(c[0] + i, c[1] + j, c[2] + k)]) {
+          for (uint32_t s = head_[index(c[0] + i, c[1] + j, c[2] + k)]; s != kNone; s = next_[s]) {
             const double r = 0.5 * (d[t] + d[type_[s]]);
             const double dx = min_image(p.x - pos_[s].x, box_), dy = min_image(p.y - pos_[s].y, box_),
                          dz = min_image(p.z - pos_[s].z, box_);
@@ -54,7 +59,9 @@ class PlacedSpheres {
   }
 
   void add(const Vec3& p, int t) {
-    cells_[index(cell(p.x), cell(p.y), cell(p.z))].push_back(static_cast<uint32_t>(pos_.size()));
+    uint32_t& head = head_[index(cell(p.x), cell(p.y), cell(p.z))];
+    next_.push_back(head);
+    head = static_cast<uint32_t>(pos_.size());
     pos_.push_back(p);
     type_.push_back(t);
   }
@@ -66,9 +73,10 @@ class PlacedSpheres {
     return (w(i) * n_ + w(j)) * n_ + w(k);
   }
 
+  static constexpr uint32_t kNone = 0xffffffffu;
   double box_;
   int n_ = 1;
-  std::vector<std::vector<uint32_t>> cells_;
+  std::vector<uint32_t> head_, next_;
   std::vector<Vec3> pos_;
   std::vector<int> type_;
 };
@@ -138,6 +146,7 @@ RandomStartReport place_randomly(System& s, const RandomStart& start) {
   uint64_t draw = 0;  // running index of the attempt: every attempt has draws of its own
   s.box = start.box;
   s.bodies.clear();
+  s.bodies.reserve(order.size());  // not push_back's doubling: at 10^6 bodies that held 1.5 copies at once
   std::vector<Vec3> trial;
   for (size_t i = 0; i < order.size(); ++i) {
     const BodyTemplate& t = s.templates[order[i]];
