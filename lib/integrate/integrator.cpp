@@ -171,14 +171,15 @@ struct PointSlot {
   void set_P(const Vec3& p) const { b.px[j] = p.x; b.py[j] = p.y; b.pz[j] = p.z; }
 };
 
-void points_kick_drift(System& s, const PointBodies& b, double half, double h, ThreadPool* pool) {
+// The drift over h, after a kick of `kick` x the force if with_kick (velocity Verlet's opening half kick).
+void points_kick_drift(System& s, const PointBodies& b, bool with_kick, double kick, double h, ThreadPool* pool) {
   const Drift d(s, h);
   const std::vector<double> inv_mass = inverse_masses(s);
   parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
     for (size_t j = lo; j < hi; ++j) {
       const PointSlot slot{b, j};
       Vec3 R = slot.R(), P = slot.P();
-      P += half * b.force(j);
+      if (with_kick) P += kick * b.force(j);
       d.apply(R, P, inv_mass[b.templ[j]]);
       slot.set_R(R);
       slot.set_P(P);
@@ -207,7 +208,7 @@ double points_verlet_step(System& s, const PointView& points, const Params& p, B
         cache && cache->step == s.step ? cache->kinetic_x2 : translational_kinetic_x2(points(), s, p.kT, pool);
     barostat_kick(s, n, p, (k + loads.virial) / (3.0 * s.volume()), half);
   }
-  points_kick_drift(s, points(), half, h, pool);
+  points_kick_drift(s, points(), true, half, h, pool);
   ++s.step;
   compute_loads(s, loads);
   const double kinetic_x2 = points_kick_and_sum_kinetic(s, points(), half, p.kT, pool);
@@ -234,18 +235,7 @@ double points_leapfrog_step(System& s, const PointView& points, const Params& p,
   const double k_after = translational_kinetic_x2(b, s, p.kT, pool);
   const double pressure = (0.5 * (k_before + k_after) + loads.virial) / (3.0 * s.volume());
   barostat_kick(s, b.count, p, pressure, h);
-  const Drift d(s, h);
-  const std::vector<double> inv_mass = inverse_masses(s);
-  parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
-    for (size_t j = lo; j < hi; ++j) {
-      const PointSlot slot{b, j};
-      Vec3 R = slot.R(), P = slot.P();
-      d.apply(R, P, inv_mass[b.templ[j]]);
-      slot.set_R(R);
-      slot.set_P(P);
-    }
-  });
-  s.box = d.box;
+  points_kick_drift(s, b, false, 0.0, h, pool);
   ++s.step;
   return pressure;
 }

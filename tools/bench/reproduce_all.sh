@@ -25,7 +25,7 @@ cd "$root"
 apt-get update && apt-get install -y --no-install-recommends g++ cmake make lammps liblammps-dev python3-matplotlib python3-numpy
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2 --target fillerpack_cli fillerpack_bench
-tools/bench/run_all.sh --build build
+tools/bench/run_all.sh --build build --repeat 2
 tools/bench/side_by_side.sh --lammps-peer "$peer" --build build --repeat 2
 /usr/bin/python3 tools/bench/dt_sweep.py --build build --scene examples/cubes125.scene --work "$work/cubes"
 /usr/bin/python3 tools/bench/dt_sweep.py --build build --scene examples/cubes125.scene --label cubes125_large_dt \
