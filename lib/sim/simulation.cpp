@@ -316,7 +316,9 @@ const System& Simulation::system() const {
 
 size_t Simulation::state_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  size_t total = bytes(sys_.bodies) + bytes(loads_.force) + bytes(loads_.torque) + bytes(saved_force_) + bytes(out_.f);
+  // (not the bodies system() builds for a compact state: they go at the next step)
+  size_t total = (compact_ ? 0 : bytes(sys_.bodies)) + bytes(loads_.force) + bytes(loads_.torque) +
+                 bytes(saved_force_) + bytes(out_.f);
   for (const std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_, &vx_, &vy_, &vz_, &ox_, &oy_, &oz_})
     total += bytes(*v);
   for (const std::vector<int32_t>* v : {&sphere_body_, &sphere_type_, &slot_template_}) total += bytes(*v);

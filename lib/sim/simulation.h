@@ -93,7 +93,8 @@ class Simulation {
   size_t sphere_count() const { return slot_id_.size(); }
   // True while the bodies are held in the compact state of free spheres (see compact_ below).
   bool compact_state() const { return compact_; }
-  // Bytes held by the state arrays: bodies, slot arrays, forces (not the neighbour list or the thread buffers).
+  // Bytes the state arrays hold between steps: bodies, slot arrays, the forces (the first thread's sums) - not the
+  // neighbour list, the other threads' force buffers, or the bodies system() builds for a compact state.
   size_t state_bytes() const;
   const Params& params() const { return par_; }
   Observables observables() const;
