@@ -8,6 +8,9 @@ add_executable(fillerpack_bench
   bench_report.cpp
   peak_memory.cpp)
 target_link_libraries(fillerpack_bench PRIVATE fillerpack_core)
+# Cost per sphere-step of several scenes in interleaved rounds, as ratios with error bars (the N scaling).
+add_executable(fillerpack_scaling scaling.cpp bench_options.cpp)
+target_link_libraries(fillerpack_scaling PRIVATE fillerpack_core)
 # How close a scene comes to the guard thresholds (docs/hard-cases.md).
 add_executable(fillerpack_guard_margins guard_margins.cpp)
 target_link_libraries(fillerpack_guard_margins PRIVATE fillerpack_core)
@@ -33,6 +36,13 @@ if(FPK_BUILD_TESTS)
            COMMAND fillerpack_guard_margins ${PROJECT_SOURCE_DIR}/tests/hard/box_barely.scene 1100)
   set_tests_properties(guard_margins_smoke PROPERTIES TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "after step 1000: omega dt [0-9.e+-]+\\.\\.[0-9.e+-]+ \\(max at step [0-9]+\\); T_trans/T_eq [0-9.]+")
+  add_test(NAME scaling_smoke
+           COMMAND fillerpack_scaling --rounds 2 --round-seconds 1 --min-steps 5 --warmup 10
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene)
+  set_tests_properties(scaling_smoke PROPERTIES TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION "smoke +216 +[0-9]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[-0-9.]+ +1\\.000, 1\\.000 \\+- 0\\.000")
+  add_test(NAME scaling_needs_two_scenes COMMAND fillerpack_scaling ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene)
+  set_tests_properties(scaling_needs_two_scenes PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "give at least two scenes")
   add_test(NAME bench_bad_option_is_reported COMMAND fillerpack_bench ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene --steps 0)
   set_tests_properties(bench_bad_option_is_reported PROPERTIES TIMEOUT 60
                        PASS_REGULAR_EXPRESSION "option --steps: '0' is not a whole number in 1\\.\\.")

@@ -29,17 +29,6 @@ const char* const kBenchUsage =
 
 namespace {
 
-uint64_t parse_count(const std::string& option, const std::string& text, uint64_t min, uint64_t max) {
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  const bool digits = !text.empty() && text[0] >= '0' && text[0] <= '9';
-  if (!digits || *end != '\0' || errno != 0 || v < min || v > max)
-    throw BenchUsageError("option " + option + ": '" + text + "' is not a whole number in " + std::to_string(min) +
-                          ".." + std::to_string(max));
-  return v;
-}
-
 // Labels land in CSV rows and markdown tables: keep them to characters that need no quoting there.
 bool label_is_plain(const std::string& s) {
   if (s.empty() || s.size() > 64) return false;
@@ -52,6 +41,17 @@ bool label_is_plain(const std::string& s) {
 }
 
 }  // namespace
+
+uint64_t parse_count(const std::string& option, const std::string& text, uint64_t min, uint64_t max) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  const bool digits = !text.empty() && text[0] >= '0' && text[0] <= '9';
+  if (!digits || *end != '\0' || errno != 0 || v < min || v > max)
+    throw BenchUsageError("option " + option + ": '" + text + "' is not a whole number in " + std::to_string(min) +
+                          ".." + std::to_string(max));
+  return v;
+}
 
 std::string file_name(const std::string& path) {
   const size_t slash = path.find_last_of('/');

@@ -27,6 +27,9 @@ struct BenchOptions {
 
 BenchOptions parse_bench_options(const std::vector<std::string>& args);
 
+// A whole number in min..max given to an option; throws BenchUsageError naming the option otherwise.
+uint64_t parse_count(const std::string& option, const std::string& text, uint64_t min, uint64_t max);
+
 // The file name without its directories: "a/b/cubes125.scene" -> "cubes125.scene".
 std::string file_name(const std::string& path);
 // The file name without its extension: "a/b/cubes125.scene" -> "cubes125".

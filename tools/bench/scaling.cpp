@@ -1,0 +1,184 @@
+// fillerpack_scaling: the cost per sphere-step of several scenes, timed in interleaved rounds in one process,
+// and each scene's cost as a ratio to the first scene's, with an error bar.
+//
+// Why not fillerpack_bench once per scene: this machine's speed drifts by 15-30% over minutes, more than the
+// margins being measured (for example, the 20% cost growth allowed from 4000 to 10^6 spheres). In one round
+// every scene runs for about the same wall time, one after the other, so a drift slower than a round is
+// common to all of them and cancels in that round's ratios; the spread of the ratios over rounds is the
+// error bar. Only the public Simulation API is used.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bench_options.h"
+#include "io/scene_file.h"
+#include "sim/simulation.h"
+
+namespace {
+
+constexpr int kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2;
+
+const char* const kUsage =
+    "usage: fillerpack_scaling [--threads N] [--rounds R] [--round-seconds S] [--min-steps M]\n"
+    "                          [--warmup STEPS] SCENE [[--warmup STEPS] SCENE ...]\n"
+    "\n"
+    "Times several scenes in interleaved rounds in one process and reports the cost per sphere-step of\n"
+    "each (nanoseconds, in total and per phase) and its ratio to the first scene's. Each round runs every\n"
+    "scene for about S seconds in turn, so that the machine's drifting speed is common to the scenes of a\n"
+    "round and cancels in its ratios; the ratio is given as the median over rounds and as the mean with\n"
+    "its standard error.\n"
+    "\n"
+    "  --threads N        worker threads for every scene, 1..1024 (default: each scene's 'threads')\n"
+    "  --rounds R         rounds, 2..1000 (default 8)\n"
+    "  --round-seconds S  wall seconds per scene and round, 1..600 (default 3)\n"
+    "  --min-steps M      at least M steps per scene and round, 1..10^6 (default 20: several list rebuilds,\n"
+    "                     so that each round times the rebuilds at their mean rate)\n"
+    "  --warmup STEPS     untimed steps of the scenes named after it, 0..10^9 (default 1000)\n"
+    "  -h, --help         this text\n"
+    "\n"
+    "Exit status: 0 done, 1 a simulation failed while running, 2 bad command line or bad scene.\n";
+
+struct Options {
+  bool help = false;
+  int threads = 0;
+  uint64_t rounds = 8, round_seconds = 3, min_steps = 20;
+  std::vector<std::pair<std::string, uint64_t>> scenes;  // file, warmup steps
+};
+
+Options parse(const std::vector<std::string>& args) {
+  Options o;
+  uint64_t warmup = 1000;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* what) -> const std::string& {
+      if (i + 1 >= args.size()) throw bench::BenchUsageError("option " + a + " needs " + what);
+      return args[++i];
+    };
+    if (a == "-h" || a == "--help") o.help = true;
+    else if (a == "--threads") o.threads = static_cast<int>(bench::parse_count(a, value("a thread count"), 1, 1024));
+    else if (a == "--rounds") o.rounds = bench::parse_count(a, value("a count"), 2, 1000);
+    else if (a == "--round-seconds") o.round_seconds = bench::parse_count(a, value("seconds"), 1, 600);
+    else if (a == "--min-steps") o.min_steps = bench::parse_count(a, value("a step count"), 1, 1000000);
+    else if (a == "--warmup") warmup = bench::parse_count(a, value("a step count"), 0, 1000000000);
+    else if (a.size() > 1 && a[0] == '-') throw bench::BenchUsageError("unknown option '" + a + "'");
+    else o.scenes.emplace_back(a, warmup);
+  }
+  if (!o.help && o.scenes.size() < 2) throw bench::BenchUsageError("give at least two scenes to compare");
+  return o;
+}
+
+// Nanoseconds per sphere-step of one timed stretch, by phase (as in fillerpack_bench).
+struct Cost {
+  double total = 0.0, pair = 0.0, neighbour = 0.0, rest = 0.0;
+};
+
+struct Timed {
+  std::string name;
+  std::unique_ptr<fpk::Simulation> sim;
+  double steps_per_s = 0.0;  // from the last stretch: sizes the next round
+  std::vector<Cost> rounds;
+};
+
+Cost run_timed(Timed& t, uint64_t steps) {
+  const fpk::PhaseTimes a = t.sim->phase_times();
+  const auto t0 = std::chrono::steady_clock::now();
+  t.sim->run(steps);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const fpk::PhaseTimes b = t.sim->phase_times();
+  t.steps_per_s = wall > 0.0 ? steps / wall : 1e9;
+  const double per = 1e9 / (static_cast<double>(t.sim->sphere_count()) * static_cast<double>(steps));
+  Cost c;
+  c.total = (b.total - a.total) * per;
+  c.pair = (b.pair - a.pair) * per;
+  c.neighbour = (b.neighbour - a.neighbour) * per;
+  c.rest = c.total - c.pair - c.neighbour;
+  return c;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+template <class F>
+std::vector<double> column(const std::vector<Cost>& rounds, F f) {
+  std::vector<double> v;
+  for (const Cost& c : rounds) v.push_back(f(c));
+  return v;
+}
+
+void report(const std::vector<Timed>& timed, const Options& o) {
+  std::printf("%zu rounds of about %llu s per scene; medians over rounds, ns per sphere-step\n", timed.front().rounds.size(),
+              static_cast<unsigned long long>(o.round_seconds));
+  std::printf("%-24s %9s %7s %8s %8s %9s %8s   %s\n", "scene", "spheres", "threads", "total", "pair", "neighbour",
+              "rest", "ratio to first: median, mean +- s.e. (range)");
+  const std::vector<Cost>& first = timed.front().rounds;
+  for (const Timed& t : timed) {
+    std::vector<double> ratio;
+    for (size_t r = 0; r < t.rounds.size(); ++r) ratio.push_back(t.rounds[r].total / first[r].total);
+    double mean = 0.0, var = 0.0;
+    for (double x : ratio) mean += x / ratio.size();
+    for (double x : ratio) var += (x - mean) * (x - mean) / (ratio.size() - 1);
+    std::printf("%-24s %9zu %7d %8.1f %8.1f %9.1f %8.1f   %.3f, %.3f +- %.3f (range %.3f..%.3f)\n", t.name.c_str(),
+                t.sim->sphere_count(), t.sim->params().threads, median(column(t.rounds, [](const Cost& c) { return c.total; })),
+                median(column(t.rounds, [](const Cost& c) { return c.pair; })),
+                median(column(t.rounds, [](const Cost& c) { return c.neighbour; })),
+                median(column(t.rounds, [](const Cost& c) { return c.rest; })), median(ratio), mean,
+                std::sqrt(var / ratio.size()), *std::min_element(ratio.begin(), ratio.end()),
+                *std::max_element(ratio.begin(), ratio.end()));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  std::vector<Timed> timed;
+  try {
+    o = parse(std::vector<std::string>(argv + 1, argv + argc));
+    if (o.help) {
+      std::printf("%s", kUsage);
+      return kExitOk;
+    }
+    for (const auto& [file, warmup] : o.scenes) {
+      fpk::Scene scene = fpk::load_scene_file(file);
+      if (o.threads > 0) scene.params.threads = o.threads;
+      timed.push_back({bench::scene_label(file), std::make_unique<fpk::Simulation>(std::move(scene.system), scene.params), 0.0, {}});
+    }
+  } catch (const bench::BenchUsageError& e) {
+    std::fprintf(stderr, "fillerpack_scaling: %s (see 'fillerpack_scaling --help')\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fillerpack_scaling: bad scene: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  try {
+    for (size_t k = 0; k < timed.size(); ++k) {
+      std::fprintf(stderr, "%s: %llu warmup steps\n", timed[k].name.c_str(), static_cast<unsigned long long>(o.scenes[k].second));
+      timed[k].sim->run(o.scenes[k].second);
+      run_timed(timed[k], o.min_steps);  // a first speed to size the rounds
+    }
+    for (uint64_t r = 0; r < o.rounds; ++r) {
+      for (Timed& t : timed) {
+        const auto steps = static_cast<uint64_t>(std::max<double>(o.min_steps, t.steps_per_s * o.round_seconds));
+        t.rounds.push_back(run_timed(t, steps));
+      }
+      std::fprintf(stderr, "round %llu of %llu: %s %.3f\n", static_cast<unsigned long long>(r + 1),
+                   static_cast<unsigned long long>(o.rounds), timed.back().name.c_str(),
+                   timed.back().rounds.back().total / timed.front().rounds.back().total);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fillerpack_scaling: error while running: %s\n", e.what());
+    return kExitRunFailed;
+  }
+  report(timed, o);
+  return kExitOk;
+}
