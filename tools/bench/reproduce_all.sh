@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Everything docs/performance.md reports, in one command: builds (Release), installs what it needs, then runs
-# the benchmark scenes (run_all.sh), the LAMMPS side by side (side_by_side.sh) and the dt sweeps
-# (dt_sweep.py, the three of tools/bench/results/dt_sweep/README.md). About 15 + 10 + 20 minutes on 2 cores;
+# the benchmark scenes (run_all.sh), the LAMMPS side by side (side_by_side.sh), the cost against N (scaling.sh)
+# and the dt sweeps
+# (dt_sweep.py, the three of tools/bench/results/dt_sweep/README.md). About 15 + 10 + 6 + 20 minutes on 2 cores;
 # run it on an otherwise idle machine.
 #
 # Usage: tools/bench/reproduce_all.sh --lammps-peer DIR [--work DIR]
@@ -24,9 +25,10 @@ done
 cd "$root"
 apt-get update && apt-get install -y --no-install-recommends g++ cmake make lammps liblammps-dev python3-matplotlib python3-numpy
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j2 --target fillerpack_cli fillerpack_bench
+cmake --build build -j2 --target fillerpack_cli fillerpack_bench fillerpack_scaling
 tools/bench/run_all.sh --build build --repeat 2
 tools/bench/side_by_side.sh --lammps-peer "$peer" --build build --repeat 2
+tools/bench/scaling.sh --build build
 /usr/bin/python3 tools/bench/dt_sweep.py --build build --scene examples/cubes125.scene --work "$work/cubes"
 /usr/bin/python3 tools/bench/dt_sweep.py --build build --scene examples/cubes125.scene --label cubes125_large_dt \
   --dts 0.03,0.04,0.05,0.06,0.08 --initial-state "$work/cubes/equil.ckpt" --seed 901 --work "$work/cubes_large"
