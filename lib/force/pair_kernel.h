@@ -34,7 +34,8 @@ struct PairKernelArgs {
 
 // Per-thread results and scratch.
 struct PairKernelState {
-  int64_t* f = nullptr;  // 3 n, interleaved
+  int64_t* f = nullptr;  // interleaved sums of slots f_first .. n - 1: slot s at f[3 (s - f_first)]
+  size_t f_first = 0;
   int128 virial = 0, energy = 0;
   int heavy = 0;
   // The smallest r^2 of the pairs inside their cutoff, per type pair c = type_i * ntypes + type_j (ntypes^2

@@ -196,6 +196,7 @@ template <int N, bool kNoise, bool kOneType, bool kEnergy>
 void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const BatchCounts& counts,
                 fpk::PairKernelState& ts) {
   int64_t* f = ts.f;
+  const size_t first = ts.f_first;
   fpk::int128 virial = 0, energy = 0;
   double* min_r2 = ts.min_r2;
   double min_one = min_r2[0];
@@ -214,25 +215,25 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const Ba
       mc = r2 < mc ? r2 : mc;
     }
     if (i != cur) {
-      f[3 * cur + 0] += sx;
-      f[3 * cur + 1] += sy;
-      f[3 * cur + 2] += sz;
+      f[3 * (cur - first) + 0] += sx;
+      f[3 * (cur - first) + 1] += sy;
+      f[3 * (cur - first) + 2] += sz;
       cur = i;
       sx = sy = sz = 0;
     }
     sx += qx;
     sy += qy;
     sz += qz;
-    f[3 * j + 0] -= qx;
-    f[3 * j + 1] -= qy;
-    f[3 * j + 2] -= qz;
+    f[3 * (j - first) + 0] -= qx;
+    f[3 * (j - first) + 1] -= qy;
+    f[3 * (j - first) + 2] -= qz;
     virial += b.qw[q];
     if (kEnergy) energy += b.qe[q];
   }
   if (m > 0) {
-    f[3 * cur + 0] += sx;
-    f[3 * cur + 1] += sy;
-    f[3 * cur + 2] += sz;
+    f[3 * (cur - first) + 0] += sx;
+    f[3 * (cur - first) + 1] += sy;
+    f[3 * (cur - first) + 2] += sz;
   }
   if (kOneType) min_r2[0] = min_one;
   ts.virial += virial;

@@ -182,7 +182,8 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   grid_.side = by_class ? cells_per_side(box, n, min_range) : cells_per_side(box, n, max_cut_ + skin_);
   if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_);
   const int cells = grid_.side;
-  if (by_class && cells > 0) {
+  by_class_ = by_class && cells > 0;
+  if (by_class_) {
     build_by_class(s, box, pool, per_type);
     return;
   }

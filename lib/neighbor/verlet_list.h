@@ -48,6 +48,9 @@ class VerletList {
   // with size classes (a large size ratio, see build()), where a pair of different types is listed under
   // the sphere of the rarer type.
   const std::vector<uint32_t>& offsets() const { return offsets_; }
+  // True when every pair is listed under its lower slot (no size classes at the last build): then the pairs of
+  // spheres i >= s only touch slots >= s.
+  bool lower_slot_first() const { return !by_class_; }
   const std::vector<uint32_t>& neighbours() const { return neighbours_; }
   size_t pair_count() const { return neighbours_.size(); }
   uint64_t build_count() const { return builds_; }
@@ -80,6 +83,7 @@ class VerletList {
   CellGrid grid_;
   std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;
+  bool by_class_ = false;  // the last build listed pairs by size class
   uint64_t builds_ = 0;
 };
 

@@ -25,6 +25,19 @@ TEST(Determinism, ThreadCountNeverChangesTheState) {
   for (int threads : {2, 3, 4}) EXPECT_EQ(hex64(run_hash(threads, 0.3)), hex64(reference)) << threads << " threads";
 }
 
+// With size classes a thread's pairs reach slots below its own range, so its force buffer starts lower
+// (force/pair_forces.cpp): the same bits on any thread count there too.
+TEST(Determinism, ThreadCountNeverChangesTheStateWithSizeClasses) {
+  auto hash = [](int threads) {
+    auto sim = test::make_sim(test::kBinaryPerPairNpt, "binary", threads);
+    sim->run(100);
+    EXPECT_FALSE(sim->neighbour_list().lower_slot_first()) << "the list was not built by size class";
+    return sim->state_hash();
+  };
+  const uint64_t reference = hash(1);
+  for (int threads : {2, 3}) EXPECT_EQ(hex64(hash(threads)), hex64(reference)) << threads << " threads";
+}
+
 TEST(Determinism, SkinNeverChangesTheState) {
   auto a = test::make_sim(test::kCubeSphereNpt, "cube-sphere", 2, 0.3);
   auto b = test::make_sim(test::kCubeSphereNpt, "cube-sphere", 2, 0.8);

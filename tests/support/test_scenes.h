@@ -49,6 +49,22 @@ tau_p = 2
 seed = 13
 )";
 
+// A 3:1 binary sphere mixture with per-pair cutoffs: the list is built by size class (verlet_list.h), where a
+// pair of unlike spheres sits under the big one, whatever its slot. A dilute start, so no relaxation is due.
+inline const char* kBinaryPerPairNpt = R"(
+n = 12
+sphere_type = small 1 1 1
+sphere_type = big 3 1 1
+body = sphere small 729
+body = sphere big 27
+cutoff = per_pair
+lattice_spacing = 3.3
+ensemble = npt
+p_star = 1
+tau_p = 2
+seed = 14
+)";
+
 inline std::unique_ptr<Simulation> make_sim(const char* scene_text, const std::string& name, int threads = 1,
                                             double skin = -1.0) {
   Scene sc = parse_scene(scene_text, name);

@@ -133,8 +133,12 @@ void print_neighbours_and_memory(const fpk::Simulation& sim) {
   const double state = static_cast<double>(sim.state_bytes());
   const double pairs = std::max(static_cast<double>(list.pair_count()), dense_pairs);
   const double neighbours = pairs * sizeof(uint32_t) + (ns + 1) * sizeof(uint32_t) + ns * 3 * sizeof(double);
-  // the first thread sums into the state's force array; each other thread has a buffer of its own
-  const double per_thread = static_cast<double>(sim.params().threads - 1) * ns * 3 * sizeof(int64_t);
+  // The first thread sums into the state's force array; thread t of T into a buffer of the slots from its
+  // share of the list on, about (1 - t / T) of them when pairs sit under their lower slot (all of them with
+  // size classes): (T - 1) / 2 arrays in all.
+  const double threads = sim.params().threads;
+  const double other_arrays = list.lower_slot_first() ? (threads - 1) / 2 : threads - 1;
+  const double per_thread = other_arrays * ns * 3 * sizeof(int64_t);
   std::printf("memory (estimate, list packed to xi = 0.6): state %s, neighbour list %s, force buffers of the other threads %s (%d thread(s) in all); total %s\n",
               bytes(state).c_str(), bytes(neighbours).c_str(), bytes(per_thread).c_str(), sim.params().threads,
               bytes(state + neighbours + per_thread).c_str());
