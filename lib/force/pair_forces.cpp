@@ -26,12 +26,11 @@ namespace {
 // The lowest slot that the pairs of spheres [lo, hi) touch: lo itself when pairs are listed under their lower
 // slot, else the smallest neighbour in the range too (hi when the range is empty).
 size_t lowest_slot_reached(const VerletList& list, size_t lo, size_t hi) {
-  size_t lowest = lo;
-  if (list.lower_slot_first() || lo >= hi) return lowest;
+  if (list.lower_slot_first() || lo >= hi) return lo;
   const uint32_t* nbr = list.neighbours().data();
-  uint32_t m = std::numeric_limits<uint32_t>::max();
-  for (uint32_t k = list.offsets()[lo]; k < list.offsets()[hi]; ++k) m = std::min(m, nbr[k]);
-  return std::min<size_t>(lowest, m);
+  size_t lowest = lo;
+  for (uint32_t k = list.offsets()[lo]; k < list.offsets()[hi]; ++k) lowest = std::min<size_t>(lowest, nbr[k]);
+  return lowest;
 }
 }  // namespace
 
@@ -63,18 +62,18 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
 
   pool.run([&](int t) {
     ThreadState& ts = threads_[t];
-    ts.first = t == 0 ? 0 : lowest_slot_reached(list, bounds[t], bounds[t + 1]);
+    const size_t first = t == 0 ? 0 : lowest_slot_reached(list, bounds[t], bounds[t + 1]);
     std::vector<int64_t>& f = t == 0 ? out.f : ts.f;
     // A thread's share moves a little at every rebuild: room for an eighth more, so that it is not reallocated
     // (and the allocator's heap fragmented) each time it grows by a few slots.
-    const size_t need = 3 * (n - ts.first);
+    const size_t need = 3 * (n - first);
     if (t > 0 && f.capacity() < need) f.reserve(std::min(3 * n, need + need / 8));
     f.assign(need, 0);
     size_t longest = 0;
     for (size_t i = bounds[t]; i < bounds[t + 1]; ++i)
       longest = std::max<size_t>(longest, offsets[i + 1] - offsets[i]);
     ts.scratch.prepare(ts.k, f.data(), longest);
-    ts.k.f_first = ts.first;
+    ts.k.f_first = first;
     ts.min_r2.assign(static_cast<size_t>(ntypes_) * ntypes_, std::numeric_limits<double>::infinity());
     ts.k.min_r2 = ts.min_r2.data();
     kernel(args, bounds[t], bounds[t + 1], ts.k);
@@ -124,7 +123,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
     const size_t lo = 3 * (n * t / nthreads), hi = 3 * (n * (t + 1) / nthreads);
     int64_t* f = out.f.data();
     for (size_t u = 1; u < threads_.size(); ++u) {
-      const size_t base = 3 * threads_[u].first;
+      const size_t base = 3 * threads_[u].k.f_first;
       const int64_t* g = threads_[u].f.data();
       for (size_t k = std::max(lo, base); k < hi; ++k) f[k] += g[k - base];
     }

@@ -57,10 +57,9 @@ class PairForces {
 
  private:
   struct ThreadState {
-    // Sums of slots first .. n - 1, interleaved (unused by thread 0, which sums into PairOutputs::f): a
+    // Sums of slots k.f_first .. n - 1, interleaved (unused by thread 0, which sums into PairOutputs::f): a
     // thread's pairs reach no slot below the lowest one in its share of the list.
     std::vector<int64_t> f;
-    size_t first = 0;
     std::vector<double> min_r2;  // ntypes^2, by ordered type pair
     PairKernelScratch scratch;
     PairKernelState k;
