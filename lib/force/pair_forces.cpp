@@ -23,13 +23,24 @@ void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kapp
 }
 
 namespace {
+// fn(piece, from, to) for each piece of the list that holds spheres of [lo, hi), with [from, to) their overlap.
+template <class Fn>
+void for_each_piece(const VerletList& list, size_t lo, size_t hi, Fn&& fn) {
+  for (size_t p = 0; p < list.piece_count(); ++p) {
+    const VerletList::Piece piece = list.piece(p);
+    const size_t from = std::max(lo, piece.first), to = std::min(hi, piece.end);
+    if (from < to) fn(piece, from, to);
+  }
+}
+
 // The lowest slot that the pairs of spheres [lo, hi) touch: lo itself when pairs are listed under their lower
 // slot, else the smallest neighbour in the range too (hi when the range is empty).
 size_t lowest_slot_reached(const VerletList& list, size_t lo, size_t hi) {
   if (list.lower_slot_first() || lo >= hi) return lo;
-  const uint32_t* nbr = list.neighbours().data();
   size_t lowest = lo;
-  for (uint32_t k = list.offsets()[lo]; k < list.offsets()[hi]; ++k) lowest = std::min<size_t>(lowest, nbr[k]);
+  for_each_piece(list, lo, hi, [&](const VerletList::Piece& p, size_t from, size_t to) {
+    for (uint32_t k = list.offsets()[from]; k < list.offsets()[to]; ++k) lowest = std::min<size_t>(lowest, p.nbr[k - p.base]);
+  });
   return lowest;
 }
 }  // namespace
@@ -53,7 +64,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   const PairKernelArgs args{in.coords.x, in.coords.y, in.coords.z, offsets_used ? in.off_x : nullptr,
                             offsets_used ? in.off_y : nullptr, offsets_used ? in.off_z : nullptr,
                             in.vel_x, in.vel_y, in.vel_z, in.coords.type, id, offsets,
-                            list.neighbours().data(), coeff_.data(), ntypes_, in.box, 1.0 / in.box,
+                            nullptr, 0, coeff_.data(), ntypes_, in.box, 1.0 / in.box,
                             in.seed, in.step, kappa_, random_amplitude_,
                             scale_.force_to_fixed, scale_.energy_to_fixed, scale_.max_pair_force,
                             scale_.heavy_pair_force, scale_.max_pair_energy};
@@ -76,7 +87,12 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
     ts.k.f_first = first;
     ts.min_r2.assign(static_cast<size_t>(ntypes_) * ntypes_, std::numeric_limits<double>::infinity());
     ts.k.min_r2 = ts.min_r2.data();
-    kernel(args, bounds[t], bounds[t + 1], ts.k);
+    for_each_piece(list, bounds[t], bounds[t + 1], [&](const VerletList::Piece& p, size_t from, size_t to) {
+      PairKernelArgs piece_args = args;
+      piece_args.nbr = p.nbr;
+      piece_args.nbr_base = p.base;
+      kernel(piece_args, from, to, ts.k);
+    });
   });
 
   int heavy = 0;

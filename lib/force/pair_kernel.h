@@ -21,8 +21,9 @@ struct PairKernelArgs {
   const double *vx, *vy, *vz;  // slot velocities
   const int32_t* type;
   const uint32_t* id;          // slot -> sphere id (noise key)
-  const uint32_t* offsets;     // Verlet list
-  const uint32_t* nbr;
+  const uint32_t* offsets;     // Verlet list: sphere i's neighbours are nbr[offsets[i] - nbr_base ..
+  const uint32_t* nbr;         // offsets[i + 1] - nbr_base) (one piece of it, VerletList::Piece)
+  uint32_t nbr_base;
   const PairCoeff* coeff;      // ntypes x ntypes
   int ntypes;
   double box, inv_box;

@@ -364,7 +364,7 @@ void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::
   const size_t flush_at = ts.batch_capacity - ts.max_count;  // room for one more sphere's list
   size_t m = 0;
   for (size_t i = lo; i < hi; ++i) {
-    const uint32_t* js = a.nbr + a.offsets[i];
+    const uint32_t* js = a.nbr + (a.offsets[i] - a.nbr_base);
     const size_t count = a.offsets[i + 1] - a.offsets[i];
     m = separations<kOneType>(a, b, m, static_cast<uint32_t>(i), js, count);
     if (m >= flush_at || i + 1 == hi) {

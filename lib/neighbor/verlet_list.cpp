@@ -259,14 +259,14 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
     used += scan_runs(run, runs, nruns, out.data() + used);
   };
 
-  // Each thread lists a contiguous range of slots into its own piece (the first thread's piece is the list
-  // itself); the pieces are joined in order, so the list is the same for any thread count.
+  // Each thread lists a contiguous range of slots into its own piece; read in order, the pieces are the same
+  // list for any thread count.
   const int parts = pool ? pool->size() : 1;
-  part_neighbours_.resize(parts);
+  pieces_.resize(parts);
   part_used_.assign(parts, 0);
   offsets_.assign(n + 1, 0);
   auto build_part = [&](int t) {
-    std::vector<uint32_t>& piece = t == 0 ? neighbours_ : part_neighbours_[t];  // keeps its size
+    std::vector<uint32_t>& piece = pieces_[t];  // keeps its size
     size_t used = 0;
     const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
     for (size_t i = lo; i < hi; ++i) {
@@ -284,27 +284,34 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   join_parts(n, parts, s, cells > 0 && 27u * fullest < static_cast<uint32_t>(kMaxNeighboursPerSphere), pool);
 }
 
+const uint32_t* VerletList::neighbours_of(size_t i) const {
+  // the last piece starting at or before i: the one holding i (an empty piece starting there comes before it)
+  const size_t p = static_cast<size_t>(std::upper_bound(piece_first_.begin(), piece_first_.end() - 1, i) -
+                                       piece_first_.begin()) - 1;
+  return pieces_[p].data() + (offsets_[i] - offsets_[piece_first_[p]]);
+}
+
 void VerletList::join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool) {
   std::vector<size_t> base(parts + 1, 0);
   for (int t = 0; t < parts; ++t) base[t + 1] = base[t] + part_used_[t];
   const size_t total = base[parts];
   if (total >= (size_t{1} << 32))
     throw Error("neighbour list: " + std::to_string(total) + " pairs within r_c + skin exceed 2^32");
-  if (neighbours_.capacity() < total) neighbours_.reserve(total + total / 8);  // not resize's doubling
-  neighbours_.resize(total);  // part 0 is in place already
-  auto place = [&](int t) {  // each part's offsets and pairs go to their place: the same list for any thread count
+  piece_first_.resize(parts + 1);
+  for (int t = 0; t <= parts; ++t) piece_first_[t] = n * t / parts;
+  auto make_global = [&](int t) {  // the same offsets for any thread count
     if (t == 0) return;
-    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
-    for (size_t i = lo; i < hi; ++i) offsets_[i + 1] += static_cast<uint32_t>(base[t]);
-    std::copy(part_neighbours_[t].begin(), part_neighbours_[t].begin() + part_used_[t], neighbours_.begin() + base[t]);
+    for (size_t i = piece_first_[t]; i < piece_first_[t + 1]; ++i) offsets_[i + 1] += static_cast<uint32_t>(base[t]);
   };
-  if (pool && parts > 1) pool->run(place);
+  if (pool && parts > 1) pool->run(make_global);
   if (degrees_bounded) return;
 
   std::vector<uint32_t> degree(n, 0);
   for (size_t i = 0; i < n; ++i) {
-    degree[i] += offsets_[i + 1] - offsets_[i];
-    for (uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) ++degree[neighbours_[k]];
+    const uint32_t count = offsets_[i + 1] - offsets_[i];
+    const uint32_t* js = neighbours_of(i);
+    degree[i] += count;
+    for (uint32_t k = 0; k < count; ++k) ++degree[js[k]];
   }
   for (size_t i = 0; i < n; ++i)
     if (degree[i] >= static_cast<uint32_t>(kMaxNeighboursPerSphere))
@@ -368,11 +375,11 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
     }
   }
   const int parts = pool ? pool->size() : 1;
-  part_neighbours_.resize(parts);
+  pieces_.resize(parts);
   part_used_.assign(parts, 0);
   offsets_.assign(n + 1, 0);
   auto build_part = [&](int t) {
-    std::vector<uint32_t>& out = t == 0 ? neighbours_ : part_neighbours_[t];
+    std::vector<uint32_t>& out = pieces_[t];
     size_t used = 0;
     constexpr size_t kRuns = 64;
     SlotRun runs[kRuns];
@@ -462,9 +469,8 @@ void VerletList::reserve_for_uniform_density(const std::vector<size_t>& per_type
     piece.reserve(per_part);
     piece.resize(per_part);
   };
-  presize(neighbours_);
-  part_neighbours_.resize(parts);
-  for (int t = 1; t < parts; ++t) presize(part_neighbours_[t]);
+  pieces_.resize(parts);
+  for (std::vector<uint32_t>& piece : pieces_) presize(piece);
 }
 
 bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* pool) const {
@@ -494,7 +500,7 @@ std::vector<size_t> VerletList::partition(int parts) const {
   const size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
   std::vector<size_t> bounds(parts + 1, n);
   bounds[0] = 0;
-  const size_t total = neighbours_.size();
+  const size_t total = pair_count();
   size_t i = 0;
   for (int p = 1; p < parts; ++p) {
     const size_t target = total * p / parts;

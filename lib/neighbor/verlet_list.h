@@ -51,8 +51,21 @@ class VerletList {
   // True when every pair is listed under its lower slot (no size classes at the last build): then the pairs of
   // spheres i >= s only touch slots >= s.
   bool lower_slot_first() const { return !by_class_; }
-  const std::vector<uint32_t>& neighbours() const { return neighbours_; }
-  size_t pair_count() const { return neighbours_.size(); }
+  // The list stays in the pieces that its building threads wrote, one per thread (joining them into one array
+  // would hold a second copy of all but the first at once): piece p lists the neighbours of spheres
+  // [first, end), entry k of offsets()'s numbering at nbr[k - base].
+  struct Piece {
+    size_t first, end;
+    const uint32_t* nbr;
+    uint32_t base;
+  };
+  size_t piece_count() const { return pieces_.size(); }
+  Piece piece(size_t p) const {
+    return Piece{piece_first_[p], piece_first_[p + 1], pieces_[p].data(), offsets_[piece_first_[p]]};
+  }
+  // The neighbours of sphere i: neighbours_of(i)[0 .. offsets()[i + 1] - offsets()[i]).
+  const uint32_t* neighbours_of(size_t i) const;
+  size_t pair_count() const { return offsets_.empty() ? 0 : offsets_.back(); }
   uint64_t build_count() const { return builds_; }
   double max_cut() const { return max_cut_; }
   double skin() const { return skin_; }
@@ -72,14 +85,14 @@ class VerletList {
   };
   int cells_per_side(double box, size_t n, double range) const;
   void build_by_class(const SphereCoords& s, double box, ThreadPool* pool, const std::vector<size_t>& per_type);
-  // Concatenates the per-thread pieces; checks every sphere's neighbour count unless degrees_bounded.
+  // Makes the per-thread pieces' offsets global; checks every sphere's neighbour count unless degrees_bounded.
   void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
   void reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts);
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const;
 
-  std::vector<uint32_t> offsets_, neighbours_;
-  std::vector<std::vector<uint32_t>> part_neighbours_;  // per-thread pieces of a parallel build
-  std::vector<size_t> part_used_;
+  std::vector<uint32_t> offsets_;
+  std::vector<std::vector<uint32_t>> pieces_;  // piece t: spheres [piece_first_[t], piece_first_[t + 1])
+  std::vector<size_t> piece_first_, part_used_;
   CellGrid grid_;
   std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;

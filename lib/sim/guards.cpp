@@ -103,7 +103,6 @@ ContactScan scan_contacts(const SphereCoords& coords, double box, const VerletLi
   const int nthreads = pool.size();
   const std::vector<size_t> bounds = list.partition(nthreads);
   const uint32_t* offsets = list.offsets().data();
-  const uint32_t* nbr = list.neighbours().data();
   const double inv_box = 1.0 / box;
   const double inf = std::numeric_limits<double>::infinity();
 
@@ -121,11 +120,12 @@ ContactScan scan_contacts(const SphereCoords& coords, double box, const VerletLi
       const int ti = coords.type[i];
       const size_t len = offsets[i + 1] - offsets[i];
       if (d2.size() < len) d2.resize(2 * len);
-      list_distances(coords.x, coords.y, coords.z, i, nbr + offsets[i], len, box, inv_box, d2.data());
-      for (uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-        const uint32_t j = nbr[k];
+      const uint32_t* js = list.neighbours_of(i);
+      list_distances(coords.x, coords.y, coords.z, i, js, len, box, inv_box, d2.data());
+      for (size_t k = 0; k < len; ++k) {
+        const uint32_t j = js[k];
         const int tj = coords.type[j];
-        const double r2 = d2[k - offsets[i]];
+        const double r2 = d2[k];
         if (!(r2 < forces.coeff(ti, tj).r_cut2)) continue;
         ++count;
         const int a = ti < tj ? ti : tj, c = ti < tj ? tj : ti;

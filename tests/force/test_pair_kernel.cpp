@@ -92,7 +92,7 @@ Result reference(const Scene& s, const FixedPointScale& sc, bool noise, bool ene
   const double amp = noise ? kAmplitude : 0.0;
   for (size_t i = 0; i < s.n; ++i)
     for (uint32_t k = s.list.offsets()[i]; k < s.list.offsets()[i + 1]; ++k) {
-      const uint32_t j = s.list.neighbours()[k];
+      const uint32_t j = s.list.neighbours_of(i)[k - s.list.offsets()[i]];
       const PairCoeff& c = s.coeff[s.type[i] * s.ntypes + s.type[j]];
       double d[3] = {s.x[i] - s.x[j], s.y[i] - s.y[j], s.z[i] - s.z[j]};
       for (double& v : d) v -= s.box * std::floor(v * (1.0 / s.box) + 0.5);
@@ -150,10 +150,11 @@ Result run_kernel(PairRangeKernel kernel, const Scene& s, const FixedPointScale&
   Result r;
   r.f.assign(3 * s.n, 0);
   r.min_r2 = no_minima(s.ntypes);
+  EXPECT_EQ(s.list.piece_count(), 1u);  // built without a pool: one piece, entry k at piece(0).nbr[k]
   const PairKernelArgs args{s.x.data(), s.y.data(), s.z.data(), offsets ? s.ox.data() : nullptr,
                             offsets ? s.oy.data() : nullptr, offsets ? s.oz.data() : nullptr, s.vx.data(),
                             s.vy.data(), s.vz.data(), s.type.data(), s.id.data(), s.list.offsets().data(),
-                            s.list.neighbours().data(), s.coeff.data(), s.ntypes, s.box, 1.0 / s.box, kSeed,
+                            s.list.piece(0).nbr, 0, s.coeff.data(), s.ntypes, s.box, 1.0 / s.box, kSeed,
                             kStep, kKappa, noise ? kAmplitude : 0.0, sc.force_to_fixed, sc.energy_to_fixed,
                             sc.max_pair_force, sc.heavy_pair_force, sc.max_pair_energy};
   const std::vector<size_t> bounds = s.list.partition(parts);

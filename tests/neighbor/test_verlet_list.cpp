@@ -75,7 +75,7 @@ TEST(VerletList, CellListFindsExactlyTheBruteForcePairs) {
     std::set<std::pair<uint32_t, uint32_t>> got;
     for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
       for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-        const uint32_t j = list.neighbours()[k];
+        const uint32_t j = list.neighbours_of(i)[k - list.offsets()[i]];
         got.insert({std::min<uint32_t>(static_cast<uint32_t>(i), j), std::max<uint32_t>(static_cast<uint32_t>(i), j)});
       }
     EXPECT_EQ(got.size(), list.pair_count()) << "a pair is listed twice, box " << box;
@@ -98,7 +98,7 @@ TEST(VerletList, CellOrderedRunsFindExactlyTheBruteForcePairs) {
     std::set<std::pair<uint32_t, uint32_t>> got;
     for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
       for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-        const uint32_t j = list.neighbours()[k];
+        const uint32_t j = list.neighbours_of(i)[k - list.offsets()[i]];
         EXPECT_GT(j, i);
         got.insert({static_cast<uint32_t>(i), j});
       }
@@ -123,11 +123,51 @@ TEST(VerletList, SizeClassesFindExactlyTheBruteForcePairs) {
     std::set<std::pair<uint32_t, uint32_t>> got;
     for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
       for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-        const uint32_t j = list.neighbours()[k];
+        const uint32_t j = list.neighbours_of(i)[k - list.offsets()[i]];
         got.insert({std::min<uint32_t>(static_cast<uint32_t>(i), j), std::max<uint32_t>(static_cast<uint32_t>(i), j)});
       }
     EXPECT_EQ(got.size(), list.pair_count()) << "a pair is listed twice, sorted " << sorted;
     EXPECT_EQ(got, brute_force(c, 40.0, cut, 0.3)) << "sorted " << sorted;
+  }
+}
+
+// A parallel build leaves the list in one piece per thread, read in place: the pieces must tile the spheres in
+// order and read as the same list as a one-thread build, for the plain grid and for size classes.
+TEST(VerletList, PiecesOfAParallelBuildReadAsTheOneThreadList) {
+  const std::vector<double> plain = {1.0, 1.5, 1.5, 1.3}, classes = {2.1, 7.4, 7.4, 12.7};
+  for (bool by_class : {false, true}) {
+    const double box = by_class ? 40.0 : 11.0;
+    Cloud c = random_cloud(by_class ? 3000 : 900, box, 29);
+    if (by_class)
+      for (size_t i = 0; i < c.type.size(); ++i) c.type[i] = i % 50 == 0 ? 1 : 0;
+    VerletList one;
+    one.configure(by_class ? classes : plain, 2, 0.3);
+    c = in_cell_order(c, one, box);
+    one.build(c.coords(), box);
+    ASSERT_EQ(one.piece_count(), 1u);
+    for (int threads : {2, 3}) {
+      ThreadPool pool(threads);
+      VerletList many;
+      many.configure(by_class ? classes : plain, 2, 0.3);
+      many.build(c.coords(), box, &pool);
+      ASSERT_EQ(many.piece_count(), static_cast<size_t>(threads));
+      EXPECT_EQ(many.lower_slot_first(), !by_class);
+      ASSERT_EQ(many.offsets(), one.offsets());
+      size_t next = 0;
+      for (size_t p = 0; p < many.piece_count(); ++p) {
+        const VerletList::Piece piece = many.piece(p);
+        EXPECT_EQ(piece.first, next) << "piece " << p;
+        next = piece.end;
+        EXPECT_EQ(piece.base, many.offsets()[piece.first]);
+        for (size_t i = piece.first; i < piece.end; ++i)
+          for (uint32_t k = many.offsets()[i]; k < many.offsets()[i + 1]; ++k) {
+            ASSERT_EQ(piece.nbr[k - piece.base], one.neighbours_of(i)[k - one.offsets()[i]]) << "sphere " << i;
+            ASSERT_EQ(many.neighbours_of(i), piece.nbr + (many.offsets()[i] - piece.base)) << "sphere " << i;
+          }
+      }
+      EXPECT_EQ(next, c.x.size());
+      EXPECT_GT(many.pair_count(), 1000u);
+    }
   }
 }
 

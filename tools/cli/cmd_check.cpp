@@ -103,12 +103,11 @@ void print_neighbours_and_memory(const fpk::Simulation& sim) {
   const size_t n = sim.sphere_count();
   std::vector<uint32_t> per(n, 0);
   const std::vector<uint32_t>& off = list.offsets();
-  const std::vector<uint32_t>& nb = list.neighbours();
-  for (size_t i = 0; i + 1 < off.size() && i < n; ++i)
-    for (uint32_t k = off[i]; k < off[i + 1]; ++k) {
-      ++per[i];
-      ++per[nb[k]];
-    }
+  for (size_t i = 0; i + 1 < off.size() && i < n; ++i) {
+    const uint32_t* js = list.neighbours_of(i);
+    per[i] += off[i + 1] - off[i];
+    for (uint32_t k = 0; k < off[i + 1] - off[i]; ++k) ++per[js[k]];
+  }
   const uint32_t mx = n ? *std::max_element(per.begin(), per.end()) : 0;
   const uint32_t mn = n ? *std::min_element(per.begin(), per.end()) : 0;
   std::printf("neighbour list at the start: %zu pairs; per sphere %.2f on average (min %u, max %u)\n",
