@@ -17,6 +17,7 @@ void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kapp
   scale_ = scale;
   compute_energy_ = compute_energy;
   threads_.assign(threads, ThreadState());
+  reach_stamp_ = 0;  // the new thread states know no reach
   uniform_n_ = coeff_.empty() ? 0 : coeff_[0].n;
   for (const PairCoeff& c : coeff_)
     if (c.n != uniform_n_) uniform_n_ = 0;
@@ -33,15 +34,25 @@ void for_each_piece(const VerletList& list, size_t lo, size_t hi, Fn&& fn) {
   }
 }
 
-// The lowest slot that the pairs of spheres [lo, hi) touch: lo itself when pairs are listed under their lower
-// slot, else the smallest neighbour in the range too (hi when the range is empty).
-size_t lowest_slot_reached(const VerletList& list, size_t lo, size_t hi) {
-  if (list.lower_slot_first() || lo >= hi) return lo;
-  size_t lowest = lo;
+// The blocks of slots outside [lo, hi) that the pairs of spheres [lo, hi) reach (PairKernelState::spill_at), in
+// order, and where each starts in the spill. With pairs under their lower slot these are the first cells of
+// the next thread's share and, through the periodic boundary, the last cells of the box.
+void blocks_reached(const VerletList& list, size_t lo, size_t hi, size_t n, std::vector<uint32_t>& blocks,
+                    std::vector<uint32_t>& spill_at) {
+  constexpr int kShift = PairKernelState::kSpillBlockShift;
+  spill_at.assign((n >> kShift) + 1, 0);
   for_each_piece(list, lo, hi, [&](const VerletList::Piece& p, size_t from, size_t to) {
-    for (uint32_t k = list.offsets()[from]; k < list.offsets()[to]; ++k) lowest = std::min<size_t>(lowest, p.nbr[k - p.base]);
+    for (uint32_t k = list.offsets()[from]; k < list.offsets()[to]; ++k) {
+      const size_t j = p.nbr[k - p.base];
+      if (j < lo || j >= hi) spill_at[j >> kShift] = 1;
+    }
   });
-  return lowest;
+  blocks.clear();
+  for (size_t b = 0; b < spill_at.size(); ++b)
+    if (spill_at[b]) {
+      spill_at[b] = static_cast<uint32_t>(blocks.size() * PairKernelState::kSpillBlock);
+      blocks.push_back(static_cast<uint32_t>(b));
+    }
 }
 }  // namespace
 
@@ -71,29 +82,38 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   // Without friction there is no noise either (lambda^2 = 2 kappa kT): no draws.
   const PairRangeKernel kernel = pair_kernel_for(uniform_n_, random_amplitude_ != 0.0, ntypes_ == 1, offsets_used, compute_energy_);
 
+  // The threads' reaches change only with the list (or the thread count): found once per build.
+  const bool reach_known = reach_stamp_ == list.build_stamp() && reach_threads_ == nthreads;
+  out.f.resize(3 * n);  // each thread clears its own share
   pool.run([&](int t) {
     ThreadState& ts = threads_[t];
-    const size_t first = t == 0 ? 0 : lowest_slot_reached(list, bounds[t], bounds[t + 1]);
-    std::vector<int64_t>& f = t == 0 ? out.f : ts.f;
-    // A thread's share moves a little at every rebuild: room for an eighth more, so that it is not reallocated
-    // (and the allocator's heap fragmented) each time it grows by a few slots.
-    const size_t need = 3 * (n - first);
-    if (t > 0 && f.capacity() < need) f.reserve(std::min(3 * n, need + need / 8));
-    f.assign(need, 0);
+    const size_t lo = bounds[t], hi = bounds[t + 1];
+    if (!reach_known) blocks_reached(list, lo, hi, n, ts.spill_blocks, ts.spill_at);
+    std::fill(out.f.begin() + 3 * lo, out.f.begin() + 3 * hi, int64_t{0});
+    const size_t need = 3 * ts.spill_blocks.size() * PairKernelState::kSpillBlock;
+    // The reach changes a little at every rebuild: room for an eighth more, so that the buffer is not
+    // reallocated (and the allocator's heap fragmented) each time it grows by a block.
+    if (ts.spill.capacity() < need) ts.spill.reserve(need + need / 8);
+    ts.spill.assign(need, 0);
     size_t longest = 0;
     for (size_t i = bounds[t]; i < bounds[t + 1]; ++i)
       longest = std::max<size_t>(longest, offsets[i + 1] - offsets[i]);
-    ts.scratch.prepare(ts.k, f.data(), longest);
-    ts.k.f_first = first;
+    ts.scratch.prepare(ts.k, out.f.data(), longest);
+    ts.k.own_lo = lo;
+    ts.k.own_hi = hi;
+    ts.k.spill = need > 0 ? ts.spill.data() : nullptr;
+    ts.k.spill_at = ts.spill_at.data();
     ts.min_r2.assign(static_cast<size_t>(ntypes_) * ntypes_, std::numeric_limits<double>::infinity());
     ts.k.min_r2 = ts.min_r2.data();
-    for_each_piece(list, bounds[t], bounds[t + 1], [&](const VerletList::Piece& p, size_t from, size_t to) {
+    for_each_piece(list, lo, hi, [&](const VerletList::Piece& p, size_t from, size_t to) {
       PairKernelArgs piece_args = args;
       piece_args.nbr = p.nbr;
       piece_args.nbr_base = p.base;
       kernel(piece_args, from, to, ts.k);
     });
   });
+  reach_stamp_ = list.build_stamp();
+  reach_threads_ = nthreads;
 
   int heavy = 0;
   const PairKernelState* bad = nullptr;
@@ -134,14 +154,19 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
       }
   }
   if (nthreads == 1) return;
-  // Integer sums: adding the other threads' buffers into thread 0's in any grouping gives the same bits.
+  // Integer sums: adding the threads' spills into the shared array in any grouping gives the same bits (a
+  // spill holds zeros for the slots of its blocks that are the thread's own).
   pool.run([&](int t) {
-    const size_t lo = 3 * (n * t / nthreads), hi = 3 * (n * (t + 1) / nthreads);
+    const size_t lo = n * t / nthreads, hi = n * (t + 1) / nthreads;
     int64_t* f = out.f.data();
-    for (size_t u = 1; u < threads_.size(); ++u) {
-      const size_t base = 3 * threads_[u].k.f_first;
-      const int64_t* g = threads_[u].f.data();
-      for (size_t k = std::max(lo, base); k < hi; ++k) f[k] += g[k - base];
+    for (int u = 0; u < nthreads; ++u) {
+      const ThreadState& ts = threads_[u];
+      for (const uint32_t b : ts.spill_blocks) {
+        const size_t first = size_t{b} << PairKernelState::kSpillBlockShift;
+        const int64_t* g = ts.spill.data() + 3 * size_t{ts.spill_at[b]};
+        const size_t from = std::max(lo, first), to = std::min(hi, std::min(n, first + PairKernelState::kSpillBlock));
+        for (size_t k = 3 * from; k < 3 * to; ++k) f[k] += g[k - 3 * first];
+      }
     }
   });
 }

@@ -57,13 +57,19 @@ class PairForces {
 
  private:
   struct ThreadState {
-    // Sums of slots k.f_first .. n - 1, interleaved (unused by thread 0, which sums into PairOutputs::f): a
-    // thread's pairs reach no slot below the lowest one in its share of the list.
-    std::vector<int64_t> f;
+    // Each thread sums its own spheres' forces into PairOutputs::f directly and the slots outside its share
+    // that its pairs reach (PairKernelState) here: with pairs under their lower slot, only those of the next
+    // thread's first cells.
+    std::vector<int64_t> spill;
+    std::vector<uint32_t> spill_blocks;  // the blocks of slots outside its own that the thread's pairs reach
+    std::vector<uint32_t> spill_at;      // per block of slots: where it starts in spill (PairKernelState)
     std::vector<double> min_r2;  // ntypes^2, by ordered type pair
     PairKernelScratch scratch;
     PairKernelState k;
   };
+  // The list build (VerletList::build_stamp()) and thread count that the threads' reaches were found for.
+  uint64_t reach_stamp_ = 0;
+  int reach_threads_ = 0;
 
   std::vector<PairCoeff> coeff_;
   int uniform_n_ = 0;  // the exponent of every pair, or 0 if they differ

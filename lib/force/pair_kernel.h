@@ -35,8 +35,16 @@ struct PairKernelArgs {
 
 // Per-thread results and scratch.
 struct PairKernelState {
-  int64_t* f = nullptr;  // interleaved sums of slots f_first .. n - 1: slot s at f[3 (s - f_first)]
-  size_t f_first = 0;
+  // Interleaved integer force sums. The thread's own slots [own_lo, own_hi) (its spheres i: no other thread
+  // writes there) go straight to f[3 s]; the few outside that its pairs reach go to spill, by blocks of
+  // kSpillBlock slots: slot s at spill[3 (spill_at[s / kSpillBlock] + s % kSpillBlock)]. spill is nullptr when
+  // the pairs reach no slot outside.
+  static constexpr int kSpillBlockShift = 8;
+  static constexpr size_t kSpillBlock = size_t{1} << kSpillBlockShift;
+  int64_t* f = nullptr;
+  size_t own_lo = 0, own_hi = SIZE_MAX;
+  int64_t* spill = nullptr;
+  const uint32_t* spill_at = nullptr;
   int128 virial = 0, energy = 0;
   int heavy = 0;
   // The smallest r^2 of the pairs inside their cutoff, per type pair c = type_i * ntypes + type_j (ntypes^2

@@ -191,12 +191,21 @@ BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m)
   return {heavy, bad};
 }
 
+// Where slot j's sums go (PairKernelState): kSpill false when the thread's pairs reach no slot outside its own.
+template <bool kSpill>
+inline int64_t* sums_of(const fpk::PairKernelState& ts, uint32_t j) {
+  if (!kSpill) return ts.f + 3 * size_t{j};
+  using K = fpk::PairKernelState;
+  const bool own = j - ts.own_lo < ts.own_hi - ts.own_lo;
+  return own ? ts.f + 3 * size_t{j}
+             : ts.spill + 3 * (size_t{ts.spill_at[j >> K::kSpillBlockShift]} + (j & (K::kSpillBlock - 1)));
+}
+
 // Integer sums of pairs [0, m) of the batch; the bad pairs are recorded (the caller reports the first).
-template <int N, bool kNoise, bool kOneType, bool kEnergy>
+template <int N, bool kNoise, bool kOneType, bool kEnergy, bool kSpill>
 void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const BatchCounts& counts,
                 fpk::PairKernelState& ts) {
-  int64_t* f = ts.f;
-  const size_t first = ts.f_first;
+  int64_t* f = ts.f;  // sphere i is always the thread's own
   fpk::int128 virial = 0, energy = 0;
   double* min_r2 = ts.min_r2;
   double min_one = min_r2[0];
@@ -215,25 +224,26 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const Ba
       mc = r2 < mc ? r2 : mc;
     }
     if (i != cur) {
-      f[3 * (cur - first) + 0] += sx;
-      f[3 * (cur - first) + 1] += sy;
-      f[3 * (cur - first) + 2] += sz;
+      f[3 * size_t{cur} + 0] += sx;
+      f[3 * size_t{cur} + 1] += sy;
+      f[3 * size_t{cur} + 2] += sz;
       cur = i;
       sx = sy = sz = 0;
     }
     sx += qx;
     sy += qy;
     sz += qz;
-    f[3 * (j - first) + 0] -= qx;
-    f[3 * (j - first) + 1] -= qy;
-    f[3 * (j - first) + 2] -= qz;
+    int64_t* fj = sums_of<kSpill>(ts, j);
+    fj[0] -= qx;
+    fj[1] -= qy;
+    fj[2] -= qz;
     virial += b.qw[q];
     if (kEnergy) energy += b.qe[q];
   }
   if (m > 0) {
-    f[3 * (cur - first) + 0] += sx;
-    f[3 * (cur - first) + 1] += sy;
-    f[3 * (cur - first) + 2] += sz;
+    f[3 * size_t{cur} + 0] += sx;
+    f[3 * size_t{cur} + 1] += sy;
+    f[3 * size_t{cur} + 2] += sz;
   }
   if (kOneType) min_r2[0] = min_one;
   ts.virial += virial;
@@ -369,7 +379,8 @@ void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::
     m = separations<kOneType>(a, b, m, static_cast<uint32_t>(i), js, count);
     if (m >= flush_at || i + 1 == hi) {
       const BatchCounts counts = batch_forces<N, kNoise, kOneType, kOffsets, kEnergy>(a, b, m);
-      batch_sums<N, kNoise, kOneType, kEnergy>(a, b, m, counts, ts);
+      if (ts.spill) batch_sums<N, kNoise, kOneType, kEnergy, true>(a, b, m, counts, ts);
+      else batch_sums<N, kNoise, kOneType, kEnergy, false>(a, b, m, counts, ts);
       m = 0;
     }
   }

@@ -1,6 +1,7 @@
 #include "neighbor/verlet_list.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -160,6 +161,8 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
                 " has a non-finite position (box " + std::to_string(box) + ")");
   ref_box_ = box;
   ++builds_;
+  static std::atomic<uint64_t> last_stamp{0};
+  stamp_ = ++last_stamp;
 
   // Size classes: when the list ranges of the type pairs present differ by more than 1.5x (a 6:1 mixture:
   // 2.4 against 13), a grid sized by the largest would give small spheres hundreds of candidates, or fall

@@ -67,6 +67,9 @@ class VerletList {
   const uint32_t* neighbours_of(size_t i) const;
   size_t pair_count() const { return offsets_.empty() ? 0 : offsets_.back(); }
   uint64_t build_count() const { return builds_; }
+  // Different for every build of every list in the process (never 0): what a cache of anything derived from
+  // the list is keyed on.
+  uint64_t build_stamp() const { return stamp_; }
   double max_cut() const { return max_cut_; }
   double skin() const { return skin_; }
 
@@ -98,6 +101,7 @@ class VerletList {
   double ref_box_ = 0.0;
   bool by_class_ = false;  // the last build listed pairs by size class
   uint64_t builds_ = 0;
+  uint64_t stamp_ = 0;
 };
 
 }  // namespace fpk

@@ -132,13 +132,15 @@ void print_neighbours_and_memory(const fpk::Simulation& sim) {
   const double state = static_cast<double>(sim.state_bytes());
   const double pairs = std::max(static_cast<double>(list.pair_count()), dense_pairs);
   const double neighbours = pairs * sizeof(uint32_t) + (ns + 1) * sizeof(uint32_t) + ns * 3 * sizeof(double);
-  // The first thread sums into the state's force array; thread t of T into a buffer of the slots from its
-  // share of the list on, about (1 - t / T) of them when pairs sit under their lower slot (all of them with
-  // size classes): (T - 1) / 2 arrays in all.
+  // Each thread sums its own spheres into the state's force array and the slots of other shares that its
+  // pairs reach into a buffer (pair_forces.h): with pairs under their lower slot the next share's first cells
+  // and, through the periodic boundary, the box's last ones, two slabs one list range thick; with size classes
+  // up to every slot.
   const double threads = sim.params().threads;
-  const double other_arrays = list.lower_slot_first() ? (threads - 1) / 2 : threads - 1;
-  const double per_thread = other_arrays * ns * 3 * sizeof(int64_t);
-  std::printf("memory (estimate, list packed to xi = 0.6): state %s, neighbour list %s, force buffers of the other threads %s (%d thread(s) in all); total %s\n",
+  const double side = std::cbrt(o.volume);
+  const double reached = list.lower_slot_first() ? std::min(1.0, 2.0 * r_list / side) : 1.0;
+  const double per_thread = threads > 1 ? threads * reached * ns * 3 * sizeof(int64_t) : 0.0;
+  std::printf("memory (estimate, list packed to xi = 0.6): state %s, neighbour list %s, threads' buffers for other shares %s (%d thread(s)); total %s\n",
               bytes(state).c_str(), bytes(neighbours).c_str(), bytes(per_thread).c_str(), sim.params().threads,
               bytes(state + neighbours + per_thread).c_str());
 }
