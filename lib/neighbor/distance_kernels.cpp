@@ -110,18 +110,20 @@ size_t scan_runs(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* 
 }
 
 FPK_CLONES
+void fraction_displacements2(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                             const double* __restrict ref_x, const double* __restrict ref_y,
+                             const double* __restrict ref_z, size_t n, double inv_box, double* __restrict out) {
+  for (size_t k = 0; k < n; ++k) out[k] = fraction_displacement2(x[k], y[k], z[k], ref_x[k], ref_y[k], ref_z[k], inv_box);
+}
+
+FPK_CLONES
 double max_fraction_displacement2(const double* __restrict x, const double* __restrict y,
                                   const double* __restrict z, const double* __restrict ref_x,
                                   const double* __restrict ref_y, const double* __restrict ref_z, size_t n,
                                   double inv_box) {
   double max_d2 = 0.0;
   for (size_t k = 0; k < n; ++k) {
-    // Any number of box lengths apart (a body's spheres can sit outside [0, L)): floor, not a select.
-    double dx = x[k] * inv_box - ref_x[k], dy = y[k] * inv_box - ref_y[k], dz = z[k] * inv_box - ref_z[k];
-    dx -= std::floor(dx + 0.5);
-    dy -= std::floor(dy + 0.5);
-    dz -= std::floor(dz + 0.5);
-    const double d2 = dx * dx + dy * dy + dz * dz;
+    const double d2 = fraction_displacement2(x[k], y[k], z[k], ref_x[k], ref_y[k], ref_z[k], inv_box);
     max_d2 = d2 > max_d2 ? d2 : max_d2;
   }
   return max_d2;

@@ -186,6 +186,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_);
   const int cells = grid_.side;
   by_class_ = by_class && cells > 0;
+  cell_ordered_ = false;
   if (by_class_) {
     build_by_class(s, box, pool, per_type);
     return;
@@ -196,6 +197,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   // is a plain run of slots: the distance loop reads contiguous memory and vectorises.
   bool cell_ordered = cells > 0;
   for (size_t k = 0; k < n && cell_ordered; ++k) cell_ordered = grid_.sorted[k] == k;
+  cell_ordered_ = cell_ordered;
 
   // Candidates of slot i: the slots j > i of its 27 cells (or all j > i without a grid). Distances come from
   // the wrapped fractional positions: the list only has to be a superset of the pairs within r_c + skin.
@@ -495,8 +497,79 @@ bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* po
     for (double m : part_max) max_ds2 = m > max_ds2 ? m : max_ds2;
   }
   const double delta = ref_box_ * std::sqrt(max_ds2);
-  const double shrink = ref_box_ / box - 1.0;
-  return 2.0 * delta >= skin_ - max_cut_ * (shrink > 0.0 ? shrink : 0.0);
+  const double shrink = std::max(0.0, ref_box_ / box - 1.0);
+  const double allowed = skin_ - max_cut_ * shrink;  // the bound on delta_i + delta_j (verlet_list.h)
+  if (2.0 * delta < allowed) return false;
+  // Two spheres of cells three or more apart were at least two cells (each >= r_c + skin) apart at the build.
+  const double far_allowed = 2.0 * ref_box_ / std::max(1, grid_.side) - max_cut_ * (1.0 + shrink);
+  if (!cell_ordered_ || !(2.0 * delta < far_allowed)) return true;
+  return needs_rebuild_by_cells(s, box, allowed, pool);
+}
+
+bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, ThreadPool* pool) const {
+  // Largest and second largest displacement (L0 |s - s0|) of the spheres each cell held at the build.
+  const int cells = grid_.side;
+  const size_t ncell = static_cast<size_t>(cells) * cells * cells;
+  std::vector<double> first(ncell), second(ncell);
+  const double inv_box = 1.0 / box;
+  const uint32_t* head = grid_.head.data();
+  parallel_ranges(pool, ncell, [&](size_t lo, size_t hi) {
+    std::vector<double> d2;  // the displacements of a run of cells, computed in one vectorised call
+    for (size_t c = lo; c < hi;) {
+      size_t end = c + 1;
+      while (end < hi && head[end + 1] - head[c] <= 4096) ++end;
+      const size_t k0 = head[c], count = head[end] - k0;
+      if (d2.size() < count) d2.resize(count);
+      fraction_displacements2(s.x + k0, s.y + k0, s.z + k0, frac_x_.data() + k0, frac_y_.data() + k0,
+                              frac_z_.data() + k0, count, inv_box, d2.data());
+      for (; c < end; ++c) {
+        double m1 = 0.0, m2 = 0.0;
+        for (size_t k = head[c] - k0; k < head[c + 1] - k0; ++k) {
+          m2 = std::max(m2, std::min(m1, d2[k]));
+          m1 = std::max(m1, d2[k]);
+        }
+        first[c] = ref_box_ * std::sqrt(m1);
+        second[c] = ref_box_ * std::sqrt(m2);
+      }
+    }
+  });
+  // near[c]: the largest of first[] over the 5 x 5 x 5 cells around c (periodic), one axis at a time. Spheres of
+  // cells within two of each other bound delta_i + delta_j by first + first (second + first in one cell); those
+  // further apart are covered by far_allowed.
+  std::vector<double> near = first;
+  const size_t side = static_cast<size_t>(cells);
+  const size_t stride[3] = {side * side, side, 1};
+  std::vector<double> line(side + 4);
+  for (int axis = 0; axis < 3; ++axis) {
+    const size_t step = stride[axis], outer = stride[(axis + 1) % 3], inner = stride[(axis + 2) % 3];
+    for (size_t a = 0; a < side; ++a)
+      for (size_t b = 0; b < side; ++b) {
+        double* v = near.data() + a * outer + b * inner;
+        for (size_t k = 0; k < side + 4; ++k) line[k] = v[((k + side - 2) % side) * step];  // two cells of wrap each side
+        for (size_t k = 0; k < side; ++k)
+          v[k * step] = std::max(std::max(std::max(line[k], line[k + 1]), std::max(line[k + 3], line[k + 4])), line[k + 2]);
+      }
+  }
+  for (size_t c = 0; c < ncell; ++c) {
+    if (first[c] + near[c] < allowed) continue;
+    // The largest around c may be c's own: then the other cells' largest, one by one.
+    double other = near[c];
+    if (!(near[c] > first[c])) {
+      other = 0.0;
+      const int cz = static_cast<int>(c % side), cy = static_cast<int>((c / side) % side),
+                cx = static_cast<int>(c / stride[0]);
+      for (int ox = -2; ox <= 2; ++ox)
+        for (int oy = -2; oy <= 2; ++oy)
+          for (int oz = -2; oz <= 2; ++oz) {
+            if (ox == 0 && oy == 0 && oz == 0) continue;
+            const size_t b = ((cx + ox + cells) % cells) * stride[0] + ((cy + oy + cells) % cells) * stride[1] +
+                             (cz + oz + cells) % cells;
+            other = std::max(other, first[b]);
+          }
+    }
+    if (!(first[c] + std::max(second[c], other) < allowed)) return true;
+  }
+  return false;
 }
 
 std::vector<size_t> VerletList::partition(int parts) const {

@@ -8,9 +8,14 @@
 // sphere id that keys the pair noise and names spheres in messages.
 //
 // Motion is measured in fractional coordinates s = r / L, so a change of the box
-// counts as motion: with delta = L0 max|s - s0| since the build at box L0, a pair
+// counts as motion: with delta_i = L0 |s_i - s0_i| since the build at box L0, a pair
 // that was outside r_c + skin is still outside r_c at box L if
-//   (L / L0) (r_c + skin - 2 delta) > r_c,  i.e.  2 delta < skin - r_c (L0 / L - 1).
+//   (L / L0) (r_c + skin - delta_i - delta_j) > r_c,  i.e.  delta_i + delta_j < skin - r_c (L0 / L - 1).
+// With 2 max delta for delta_i + delta_j that is the usual half-skin rule. Where the
+// slots were in cell order at the build, the pairs are bounded by cells instead
+// (needs_rebuild_by_cells()): the largest displacement of a million spheres then
+// needs a second one near it before a rebuild, not merely itself, and the list
+// lasts about as many steps as a small system's.
 // Pairs beyond their cutoff contribute nothing, so the skin and the rebuild
 // schedule never change a result.
 #pragma once
@@ -92,6 +97,7 @@ class VerletList {
   void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
   void reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts);
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const;
+  bool needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, ThreadPool* pool) const;
 
   std::vector<uint32_t> offsets_;
   std::vector<std::vector<uint32_t>> pieces_;  // piece t: spheres [piece_first_[t], piece_first_[t + 1])
@@ -100,6 +106,7 @@ class VerletList {
   std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;
   bool by_class_ = false;  // the last build listed pairs by size class
+  bool cell_ordered_ = false;  // the slots were in grid_ cell order at the last build: cell c's are head[c] ..
   uint64_t builds_ = 0;
   uint64_t stamp_ = 0;
 };

@@ -192,6 +192,137 @@ TEST(VerletList, RebuildsWhenMotionOrBoxScalingMayExceedTheSkin) {
   EXPECT_TRUE(list.needs_rebuild(c.coords(), 12.0, &pool));
 }
 
+// Slots in cell order at the build: a rebuild is due only when two spheres near each other (cells within two)
+// may together have moved a skin, not when one sphere has moved half of one.
+TEST(VerletList, InCellOrderOnlyNearbyPairsOfMovedSpheresForceARebuild) {
+  const double box = 24.0, skin = 0.4;
+  Cloud c = random_cloud(1500, box, 41);
+  std::fill(c.type.begin(), c.type.end(), 0);
+  for (size_t i = 0; i < c.body.size(); ++i) c.body[i] = static_cast<int32_t>(i);
+  VerletList list;
+  list.configure({1.0}, 1, skin);
+  c = in_cell_order(c, list, box);
+  list.build(c.coords(), box);
+  auto distance = [&](size_t i, size_t j) {
+    double d2 = 0.0;
+    for (const std::vector<double>* v : {&c.x, &c.y, &c.z}) {
+      double d = (*v)[i] - (*v)[j];
+      d -= box * std::floor(d / box + 0.5);
+      d2 += d * d;
+    }
+    return std::sqrt(d2);
+  };
+  size_t near = 0, far = 0;
+  for (size_t j = 1; j < c.x.size() && (!near || !far); ++j) {
+    if (!near && distance(0, j) < 1.4) near = j;
+    if (!far && distance(0, j) > 10.0) far = j;
+  }
+  ASSERT_TRUE(near && far);
+  const Cloud start = c;
+  c.x[0] += 0.3;  // more than half the skin, alone
+  EXPECT_FALSE(list.needs_rebuild(c.coords(), box));
+  c.y[far] -= 0.3;  // a sphere far away too
+  EXPECT_FALSE(list.needs_rebuild(c.coords(), box));
+  ThreadPool pool(3);
+  EXPECT_FALSE(list.needs_rebuild(c.coords(), box, &pool));
+  c.z[near] += 0.11;  // together with a neighbour's move, more than the skin
+  EXPECT_TRUE(list.needs_rebuild(c.coords(), box));
+  EXPECT_TRUE(list.needs_rebuild(c.coords(), box, &pool));
+  c = start;
+  c.x[0] += 0.15;
+  EXPECT_FALSE(list.needs_rebuild(c.coords(), box));
+  // A box 1% smaller moves the spheres by up to 0.24 in fractional terms (those near the far corner), and
+  // their neighbours by as much.
+  EXPECT_TRUE(list.needs_rebuild(c.coords(), box * 0.99));
+}
+
+// What the rebuild rule promises: while it says no rebuild, every pair within its cutoff is in the list. Against
+// all pairs, after random moves: in even trials a pair from just outside the list range is brought inside the
+// cutoff (each sphere moving less than the skin), in odd ones a few spheres move a lot; with box changes.
+TEST(VerletList, NoPairWithinTheCutoffIsMissedWhileNoRebuildIsDue) {
+  const double box = 24.0, skin = 0.4, cut = 1.0;
+  Cloud built = random_cloud(1500, box, 43);
+  std::fill(built.type.begin(), built.type.end(), 0);
+  for (size_t i = 0; i < built.body.size(); ++i) built.body[i] = static_cast<int32_t>(i);
+  VerletList list;
+  list.configure({cut}, 1, skin);
+  built = in_cell_order(built, list, box);
+  list.build(built.coords(), box);
+  std::set<std::pair<uint32_t, uint32_t>> listed;
+  for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
+    for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
+      listed.insert({static_cast<uint32_t>(i), list.neighbours_of(i)[k - list.offsets()[i]]});
+  const size_t n = built.x.size();
+  auto separation = [](const Cloud& c, size_t i, size_t j, double side, double d[3]) {
+    const std::vector<double>* v[3] = {&c.x, &c.y, &c.z};
+    for (int a = 0; a < 3; ++a) {
+      d[a] = (*v[a])[j] - (*v[a])[i];
+      d[a] -= side * std::floor(d[a] / side + 0.5);
+    }
+    return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  };
+  std::vector<std::pair<size_t, size_t>> outside;  // pairs just beyond the list range
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      double d[3];
+      const double r = separation(built, i, j, box, d);
+      if (r > cut + skin && r < cut + skin + 0.1) outside.push_back({i, j});
+    }
+  ASSERT_GT(outside.size(), 30u);
+  size_t kept = 0, kept_beyond_half_skin = 0, pulled_in = 0;
+  for (uint64_t trial = 0; trial < 60; ++trial) {
+    Cloud c = built;
+    const bool adversarial = trial % 2 == 0;
+    const double big = 0.15 + 0.25 * start_uniform(trial, 1, 1);  // the few large moves
+    double max_move = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      const double size = !adversarial && i % 97 == trial % 97 ? big : 0.03;
+      double d[3];
+      for (int a = 0; a < 3; ++a) d[a] = size * (2.0 * start_uniform(trial, 2 + a, i) - 1.0) / std::sqrt(3.0);
+      max_move = std::max(max_move, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+      c.x[i] += d[0];
+      c.y[i] += d[1];
+      c.z[i] += d[2];
+    }
+    if (adversarial) {  // the pair moves toward each other by enough to end 0.02 inside the cutoff
+      const auto [i, j] = outside[(trial / 2) * 7 % outside.size()];
+      double d[3];
+      const double r = separation(c, i, j, box, d);
+      const double u = 0.3 + 0.4 * start_uniform(trial, 5, 0), total = r - cut + 0.02;
+      double* xi[3] = {&c.x[i], &c.y[i], &c.z[i]};
+      double* xj[3] = {&c.x[j], &c.y[j], &c.z[j]};
+      for (int a = 0; a < 3; ++a) {
+        *xi[a] += u * total * d[a] / r;
+        *xj[a] -= (1.0 - u) * total * d[a] / r;
+      }
+      max_move = std::max(max_move, std::max(u, 1.0 - u) * total);
+    }
+    const double scale = 1.0 + 0.004 * (start_uniform(trial, 1, 0) - 0.5);
+    for (size_t i = 0; i < n; ++i) {
+      c.x[i] *= scale;
+      c.y[i] *= scale;
+      c.z[i] *= scale;
+    }
+    const double now = box * scale;
+    if (list.needs_rebuild(c.coords(), now)) continue;
+    ++kept;
+    kept_beyond_half_skin += 2.0 * max_move >= skin;
+    pulled_in += adversarial;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j) {
+        double d[3];
+        const double r = separation(c, i, j, now, d);
+        if (r < cut) {
+          ASSERT_TRUE(listed.count({static_cast<uint32_t>(i), static_cast<uint32_t>(j)}))
+              << "pair " << i << ", " << j << " at r = " << r << " is not in the list, trial " << trial;
+        }
+      }
+  }
+  EXPECT_EQ(pulled_in, 0u);  // each of those trials has a pair inside the cutoff that is not listed
+  EXPECT_GT(kept, 10u);
+  EXPECT_GT(kept_beyond_half_skin, 5u);  // the cases the half-skin rule would have rebuilt for
+}
+
 // The fixed-point bound of force/fixed_point.h needs fewer than kMaxNeighboursPerSphere neighbours per sphere;
 // the build skips the exact count only when the cell occupancies rule it out. One sphere with 8200 others on
 // a shell around it must be refused, whether its slots are in cell order or not.
