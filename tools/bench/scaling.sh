@@ -2,6 +2,8 @@
 # The cost per sphere-step from 4000 to 10^6 spheres (docs/performance.md, "Cost against N"): spheres4000,
 # spheres32000 and spheres1M timed by fillerpack_scaling in interleaved rounds, on 1 and 2 threads; writes
 # tools/bench/results/<machine>/scaling.md. About 6 minutes on 2 cores; run it on an otherwise idle machine.
+# The one-thread run is pinned to one CPU (taskset, where there is one): the two vCPUs of the machine these
+# results come from differ by 25-30% in speed, and a process moved between them mid-round blurs that round.
 #
 # Usage: tools/bench/scaling.sh [--rounds R] [--build DIR] [--out DIR]
 set -euo pipefail
@@ -35,8 +37,15 @@ warmup() { plan_of "$1" full | cut -d' ' -f1; }
   echo "- tools/bench/scaling.sh --rounds $rounds"
   echo
   for t in 1 2; do
+    pin=()
+    if [ "$t" = 1 ] && command -v taskset > /dev/null; then
+      cpu=$(taskset -cp $$ | sed 's/.*: //; s/[,-].*//')  # the first CPU this shell may run on
+      pin=(taskset -c "$cpu")
+      echo "- one thread: pinned to CPU $cpu (taskset -c $cpu)"
+      echo
+    fi
     echo '```'
-    (cd "$FPK_BENCH_DIR/scenes" && "$bin" --threads "$t" --rounds "$rounds" --round-seconds 3 \
+    (cd "$FPK_BENCH_DIR/scenes" && "${pin[@]}" "$bin" --threads "$t" --rounds "$rounds" --round-seconds 3 \
       --warmup "$(warmup spheres4000)" spheres4000.scene --warmup "$(warmup spheres32000)" spheres32000.scene \
       --warmup "$(warmup spheres1M)" spheres1M.scene)
     echo '```'
