@@ -76,7 +76,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
                             offsets_used ? in.off_y : nullptr, offsets_used ? in.off_z : nullptr,
                             in.vel_x, in.vel_y, in.vel_z, in.coords.type, id, offsets,
                             nullptr, 0, coeff_.data(), ntypes_, in.box, 1.0 / in.box,
-                            in.seed, in.step, kappa_, random_amplitude_, n, list.leading_edge(),
+                            in.seed, in.step, kappa_, random_amplitude_,
                             scale_.force_to_fixed, scale_.energy_to_fixed, scale_.max_pair_force,
                             scale_.heavy_pair_force, scale_.max_pair_energy};
   // Without friction there is no noise either (lambda^2 = 2 kappa kT): no draws.

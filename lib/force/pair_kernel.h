@@ -29,8 +29,6 @@ struct PairKernelArgs {
   double box, inv_box;
   uint64_t seed, step;
   double kappa, random_amplitude;
-  size_t n;                    // slots
-  size_t lead;                 // slots from a sphere to where its pairs first reach (0: no prefetch)
   // fixed-point scale (force/fixed_point.h)
   double force_to_fixed, energy_to_fixed, max_pair_force, heavy_pair_force, max_pair_energy;
 };

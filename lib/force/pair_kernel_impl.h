@@ -367,20 +367,6 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
 }
 #endif
 
-// The lines a little past where sphere i's pairs first reach, once per eight spheres (a line of doubles). In cell
-// order the pair loop's reads run along a handful of cell columns at once, more streams than the hardware
-// prefetcher follows; the ones it would meet in memory, not in cache, are those of the leading column, where
-// no earlier sphere's pairs reached. 10^6 spheres, one thread: pair loop about 8% faster; at 4000 spheres
-// everything is in cache and this costs next to nothing.
-inline void prefetch_leading_edge(const fpk::PairKernelArgs& a, const fpk::PairKernelState& ts, size_t i) {
-  constexpr size_t kPastTheEdge = 64;  // slots; 64 to 256 measured alike, 8 slower
-  const size_t p = i + a.lead + kPastTheEdge;
-  if (a.lead == 0 || p >= a.n) return;
-  for (const double* v : {a.x, a.y, a.z, a.vx, a.vy, a.vz}) __builtin_prefetch(v + p, 0, 3);
-  __builtin_prefetch(a.id + p, 0, 3);
-  for (size_t line = 0; line < 3; ++line) __builtin_prefetch(ts.f + 3 * p + 8 * line, 1, 3);
-}
-
 // N > 0: every pair has exponent N; N = 0: each pair its own. kOneType: a single sphere type, one coefficient.
 template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
 void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::PairKernelState& ts) {
@@ -388,7 +374,6 @@ void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::
   const size_t flush_at = ts.batch_capacity - ts.max_count;  // room for one more sphere's list
   size_t m = 0;
   for (size_t i = lo; i < hi; ++i) {
-    if ((i & 7) == 0) prefetch_leading_edge(a, ts, i);
     const uint32_t* js = a.nbr + (a.offsets[i] - a.nbr_base);
     const size_t count = a.offsets[i + 1] - a.offsets[i];
     m = separations<kOneType>(a, b, m, static_cast<uint32_t>(i), js, count);

@@ -70,13 +70,6 @@ class VerletList {
   }
   // The neighbours of sphere i: neighbours_of(i)[0 .. offsets()[i + 1] - offsets()[i]).
   const uint32_t* neighbours_of(size_t i) const;
-  // In cell order (row-major, z fastest), the slots from a sphere to the far corner cell of its pairs' half
-  // stencil, on average: where a pair loop in slot order first touches a slot. 0 when not in cell order.
-  size_t leading_edge() const {
-    if (!cell_ordered_ || grid_.side == 0) return 0;
-    const double side = grid_.side;
-    return static_cast<size_t>((side * side + side + 1.0) * static_cast<double>(frac_x_.size()) / (side * side * side));
-  }
   size_t pair_count() const { return offsets_.empty() ? 0 : offsets_.back(); }
   uint64_t build_count() const { return builds_; }
   // Different for every build of every list in the process (never 0): what a cache of anything derived from

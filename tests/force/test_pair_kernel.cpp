@@ -155,7 +155,7 @@ Result run_kernel(PairRangeKernel kernel, const Scene& s, const FixedPointScale&
                             offsets ? s.oy.data() : nullptr, offsets ? s.oz.data() : nullptr, s.vx.data(),
                             s.vy.data(), s.vz.data(), s.type.data(), s.id.data(), s.list.offsets().data(),
                             s.list.piece(0).nbr, 0, s.coeff.data(), s.ntypes, s.box, 1.0 / s.box, kSeed,
-                            kStep, kKappa, noise ? kAmplitude : 0.0, s.n, 0, sc.force_to_fixed, sc.energy_to_fixed,
+                            kStep, kKappa, noise ? kAmplitude : 0.0, sc.force_to_fixed, sc.energy_to_fixed,
                             sc.max_pair_force, sc.heavy_pair_force, sc.max_pair_energy};
   const std::vector<size_t> bounds = s.list.partition(parts);
   for (int t = 0; t < parts; ++t) {  // thread ranges, run one after the other
