@@ -25,7 +25,7 @@ TEST(Determinism, ThreadCountNeverChangesTheState) {
   for (int threads : {2, 3, 4}) EXPECT_EQ(hex64(run_hash(threads, 0.3)), hex64(reference)) << threads << " threads";
 }
 
-// With size classes a thread's pairs reach slots below its own range, so its force buffer starts lower
+// With size classes a thread's pairs reach slots below its own range too, which it sums into its spill blocks
 // (force/pair_forces.cpp): the same bits on any thread count there too.
 TEST(Determinism, ThreadCountNeverChangesTheStateWithSizeClasses) {
   auto hash = [](int threads) {

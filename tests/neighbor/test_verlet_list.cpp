@@ -48,17 +48,42 @@ Cloud in_cell_order(const Cloud& c, const VerletList& list, double box) {
   return s;
 }
 
+// Minimum image of sphere j's position minus sphere i's in d; returns its square.
+double separation2(const Cloud& c, size_t i, size_t j, double box, double d[3]) {
+  const std::vector<double>* v[3] = {&c.x, &c.y, &c.z};
+  for (int a = 0; a < 3; ++a) {
+    d[a] = (*v[a])[j] - (*v[a])[i];
+    d[a] -= box * std::floor(d[a] / box + 0.5);
+  }
+  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+}
+
+// Spheres of one type, each its own body: every pair within range is listed.
+Cloud single_spheres(size_t n, double box, uint64_t seed) {
+  Cloud c = random_cloud(n, box, seed);
+  std::fill(c.type.begin(), c.type.end(), 0);
+  for (size_t i = 0; i < c.body.size(); ++i) c.body[i] = static_cast<int32_t>(i);
+  return c;
+}
+
+// The list's pairs, each as (smaller slot, larger slot).
+std::set<std::pair<uint32_t, uint32_t>> listed_pairs(const VerletList& list) {
+  std::set<std::pair<uint32_t, uint32_t>> got;
+  for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
+    for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+      const uint32_t j = list.neighbours_of(i)[k - list.offsets()[i]];
+      got.insert({std::min<uint32_t>(static_cast<uint32_t>(i), j), std::max<uint32_t>(static_cast<uint32_t>(i), j)});
+    }
+  return got;
+}
+
 std::set<std::pair<uint32_t, uint32_t>> brute_force(const Cloud& c, double box, const std::vector<double>& cut, double skin) {
   std::set<std::pair<uint32_t, uint32_t>> pairs;
   for (size_t i = 0; i < c.x.size(); ++i)
     for (size_t j = i + 1; j < c.x.size(); ++j) {
       if (c.body[i] == c.body[j]) continue;
-      double d2 = 0.0;
-      for (const std::vector<double>* v : {&c.x, &c.y, &c.z}) {
-        double d = (*v)[i] - (*v)[j];
-        d -= box * std::floor(d / box + 0.5);
-        d2 += d * d;
-      }
+      double d[3];
+      const double d2 = separation2(c, i, j, box, d);
       const double rc = cut[c.type[i] * 2 + c.type[j]] + skin;
       if (d2 < rc * rc) pairs.insert({static_cast<uint32_t>(i), static_cast<uint32_t>(j)});
     }
@@ -72,12 +97,7 @@ TEST(VerletList, CellListFindsExactlyTheBruteForcePairs) {
     VerletList list;
     list.configure(cut, 2, 0.3);
     list.build(c.coords(), box);
-    std::set<std::pair<uint32_t, uint32_t>> got;
-    for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
-      for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-        const uint32_t j = list.neighbours_of(i)[k - list.offsets()[i]];
-        got.insert({std::min<uint32_t>(static_cast<uint32_t>(i), j), std::max<uint32_t>(static_cast<uint32_t>(i), j)});
-      }
+    const std::set<std::pair<uint32_t, uint32_t>> got = listed_pairs(list);
     EXPECT_EQ(got.size(), list.pair_count()) << "a pair is listed twice, box " << box;
     EXPECT_EQ(got, brute_force(c, box, cut, 0.3)) << "box " << box;
   }
@@ -120,12 +140,7 @@ TEST(VerletList, SizeClassesFindExactlyTheBruteForcePairs) {
     list.configure(cut, 2, 0.3);
     if (sorted) c = in_cell_order(c, list, 40.0);
     list.build(c.coords(), 40.0);
-    std::set<std::pair<uint32_t, uint32_t>> got;
-    for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
-      for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-        const uint32_t j = list.neighbours_of(i)[k - list.offsets()[i]];
-        got.insert({std::min<uint32_t>(static_cast<uint32_t>(i), j), std::max<uint32_t>(static_cast<uint32_t>(i), j)});
-      }
+    const std::set<std::pair<uint32_t, uint32_t>> got = listed_pairs(list);
     EXPECT_EQ(got.size(), list.pair_count()) << "a pair is listed twice, sorted " << sorted;
     EXPECT_EQ(got, brute_force(c, 40.0, cut, 0.3)) << "sorted " << sorted;
   }
@@ -196,21 +211,13 @@ TEST(VerletList, RebuildsWhenMotionOrBoxScalingMayExceedTheSkin) {
 // may together have moved a skin, not when one sphere has moved half of one.
 TEST(VerletList, InCellOrderOnlyNearbyPairsOfMovedSpheresForceARebuild) {
   const double box = 24.0, skin = 0.4;
-  Cloud c = random_cloud(1500, box, 41);
-  std::fill(c.type.begin(), c.type.end(), 0);
-  for (size_t i = 0; i < c.body.size(); ++i) c.body[i] = static_cast<int32_t>(i);
   VerletList list;
   list.configure({1.0}, 1, skin);
-  c = in_cell_order(c, list, box);
+  Cloud c = in_cell_order(single_spheres(1500, box, 41), list, box);
   list.build(c.coords(), box);
   auto distance = [&](size_t i, size_t j) {
-    double d2 = 0.0;
-    for (const std::vector<double>* v : {&c.x, &c.y, &c.z}) {
-      double d = (*v)[i] - (*v)[j];
-      d -= box * std::floor(d / box + 0.5);
-      d2 += d * d;
-    }
-    return std::sqrt(d2);
+    double d[3];
+    return std::sqrt(separation2(c, i, j, box, d));
   };
   size_t near = 0, far = 0;
   for (size_t j = 1; j < c.x.size() && (!near || !far); ++j) {
@@ -241,25 +248,14 @@ TEST(VerletList, InCellOrderOnlyNearbyPairsOfMovedSpheresForceARebuild) {
 // cutoff (each sphere moving less than the skin), in odd ones a few spheres move a lot; with box changes.
 TEST(VerletList, NoPairWithinTheCutoffIsMissedWhileNoRebuildIsDue) {
   const double box = 24.0, skin = 0.4, cut = 1.0;
-  Cloud built = random_cloud(1500, box, 43);
-  std::fill(built.type.begin(), built.type.end(), 0);
-  for (size_t i = 0; i < built.body.size(); ++i) built.body[i] = static_cast<int32_t>(i);
   VerletList list;
   list.configure({cut}, 1, skin);
-  built = in_cell_order(built, list, box);
+  const Cloud built = in_cell_order(single_spheres(1500, box, 43), list, box);
   list.build(built.coords(), box);
-  std::set<std::pair<uint32_t, uint32_t>> listed;
-  for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
-    for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
-      listed.insert({static_cast<uint32_t>(i), list.neighbours_of(i)[k - list.offsets()[i]]});
+  const std::set<std::pair<uint32_t, uint32_t>> listed = listed_pairs(list);
   const size_t n = built.x.size();
   auto separation = [](const Cloud& c, size_t i, size_t j, double side, double d[3]) {
-    const std::vector<double>* v[3] = {&c.x, &c.y, &c.z};
-    for (int a = 0; a < 3; ++a) {
-      d[a] = (*v[a])[j] - (*v[a])[i];
-      d[a] -= side * std::floor(d[a] / side + 0.5);
-    }
-    return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    return std::sqrt(separation2(c, i, j, side, d));
   };
   std::vector<std::pair<size_t, size_t>> outside;  // pairs just beyond the list range
   for (size_t i = 0; i < n; ++i)
