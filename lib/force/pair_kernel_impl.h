@@ -367,6 +367,15 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
 }
 #endif
 
+// The loop reads the list as one stream, but among the gathers of a dozen arrays along five cell columns the
+// hardware prefetcher does not follow it: at 10^6 spheres the list (~45 bytes per sphere) comes from memory.
+// The loop asks for the list's line of the sphere kListAhead ahead. 10^6 spheres, one thread, with and without
+// in one process (copies of the scene, interleaved): pair loop 86.0 -> 82.6 ns per sphere-step at 64 ahead;
+// in a second run 83.8 at 64, 82.8 at 256; at 4000 spheres the list is in cache. Prefetching the lines of the
+// leading cell column (where slots are read first this step) gained nothing in the same test (85.6), nor did
+// numbering the cells in strips (a smaller window of slots read ahead). A prefetch changes no value.
+constexpr size_t kListAhead = 256;
+
 // N > 0: every pair has exponent N; N = 0: each pair its own. kOneType: a single sphere type, one coefficient.
 template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
 void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::PairKernelState& ts) {
@@ -374,6 +383,7 @@ void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::
   const size_t flush_at = ts.batch_capacity - ts.max_count;  // room for one more sphere's list
   size_t m = 0;
   for (size_t i = lo; i < hi; ++i) {
+    if (i + kListAhead < hi) __builtin_prefetch(a.nbr + (a.offsets[i + kListAhead] - a.nbr_base), 0, 3);
     const uint32_t* js = a.nbr + (a.offsets[i] - a.nbr_base);
     const size_t count = a.offsets[i + 1] - a.offsets[i];
     m = separations<kOneType>(a, b, m, static_cast<uint32_t>(i), js, count);
