@@ -4,13 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
 namespace fpk {
 
 
 void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kappa, double kT, double dt,
                            const FixedPointScale& scale, bool compute_energy, int threads) {
-  coeff_ = std::move(coeff);
   ntypes_ = ntypes;
   kappa_ = kappa;
   random_amplitude_ = std::sqrt(2.0 * kappa * kT) / std::sqrt(dt);
@@ -18,6 +18,14 @@ void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kapp
   compute_energy_ = compute_energy;
   threads_.assign(threads, ThreadState());
   reach_stamp_ = 0;  // the new thread states know no reach
+  set_coefficients(std::move(coeff));
+}
+
+void PairForces::set_coefficients(std::vector<PairCoeff> coeff) {
+  if (coeff.size() != static_cast<size_t>(ntypes_) * ntypes_)
+    throw Error("pair forces: " + std::to_string(coeff.size()) + " coefficients for " + std::to_string(ntypes_) +
+                " sphere types (need " + std::to_string(ntypes_ * ntypes_) + ")");
+  coeff_ = std::move(coeff);
   uniform_n_ = coeff_.empty() ? 0 : coeff_[0].n;
   for (const PairCoeff& c : coeff_)
     if (c.n != uniform_n_) uniform_n_ = 0;

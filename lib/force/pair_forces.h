@@ -50,6 +50,9 @@ class PairForces {
 
   void configure(std::vector<PairCoeff> coeff, int ntypes, double kappa, double kT, double dt,
                  const FixedPointScale& scale, bool compute_energy, int threads);
+  // New coefficients for the same ntypes, keeping the threads' buffers (the start-up relaxation rescales
+  // every epsilon at each of its ramp steps).
+  void set_coefficients(std::vector<PairCoeff> coeff);
   const PairCoeff& coeff(int a, int b) const { return coeff_[a * ntypes_ + b]; }
 
   // Throws OverflowError naming the step and the pair when a force leaves the fixed-point range.

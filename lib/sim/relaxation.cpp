@@ -60,10 +60,11 @@ const RelaxationReport& Simulation::relax_start() {
   for (int a = 0; a < nt; ++a)
     for (int b = 0; b < nt; ++b) base[a * nt + b] = forces_.coeff(a, b);
   PairForces ramp;
+  ramp.configure(base, nt, par_.kappa, par_.kT, par_.dt, scale_, false, par_.threads);
   auto set_scale = [&](double s) {
     std::vector<PairCoeff> cf = base;
     for (PairCoeff& x : cf) x.epsilon *= s;
-    ramp.configure(std::move(cf), nt, par_.kappa, par_.kT, par_.dt, scale_, false, par_.threads);
+    ramp.set_coefficients(std::move(cf));
   };
   const uint64_t seed = par_.seed ^ kRelaxSeedKey;
   auto loads_fn = [&](const System& s, BodyLoads& l) { compute_loads_with(s, l, ramp, seed); };

@@ -1,0 +1,78 @@
+// PairForces::set_coefficients: the start-up relaxation swaps the coefficients at every ramp step without
+// rebuilding the threads' buffers; the forces must be those of a PairForces configured afresh with them.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "force/pair_forces.h"
+#include "model/initial_config.h"
+
+namespace fpk {
+namespace {
+
+struct Cloud {
+  std::vector<double> x, y, z, v;
+  std::vector<int32_t> body, type;
+  double box = 7.0;
+};
+
+Cloud cloud(size_t n) {  // n <= 343
+  Cloud c;
+  for (size_t i = 0; i < n; ++i) {  // a jittered lattice of spacing 1: no pair closer than 0.7
+    auto site = [&](size_t k, uint64_t axis) { return static_cast<double>(k % 7) + 0.5 + 0.3 * (start_uniform(5, axis, i) - 0.5); };
+    c.x.push_back(site(i, 1));
+    c.y.push_back(site(i / 7, 2));
+    c.z.push_back(site(i / 49, 3));
+    c.v.push_back(start_uniform(5, 4, i) - 0.5);
+    c.body.push_back(static_cast<int32_t>(i));
+    c.type.push_back(static_cast<int32_t>(i % 2));
+  }
+  return c;
+}
+
+std::vector<PairCoeff> coefficients(double epsilon_scale) {
+  std::vector<PairCoeff> cf(4);
+  for (size_t k = 0; k < cf.size(); ++k) {
+    cf[k].epsilon = (1.0 + 0.5 * static_cast<double>(k == 3)) * epsilon_scale;
+    cf[k].n = 12;
+  }
+  return cf;
+}
+
+PairOutputs forces(PairForces& pf, const Cloud& c, ThreadPool& pool) {
+  VerletList list;
+  list.configure({2.0, 2.0, 2.0, 2.0}, 2, 0.3);
+  const SphereCoords coords{c.x.data(), c.y.data(), c.z.data(), c.body.data(), c.type.data(), c.x.size(), nullptr};
+  list.build(coords, c.box, &pool);
+  PairInputs in{coords, nullptr, nullptr, nullptr, c.v.data(), c.v.data(), c.v.data(), false, c.box, 3, 11};
+  PairOutputs out;
+  pf.compute(in, list, pool, out);
+  return out;
+}
+
+TEST(PairForces, NewCoefficientsGiveTheForcesOfAFreshConfiguration) {
+  const Cloud c = cloud(300);
+  ThreadPool pool(2);
+  const FixedPointScale scale = FixedPointScale::make(1.0, 1.0);
+  PairForces reused, fresh;
+  reused.configure(coefficients(1.0), 2, 4.5, 1.0, 0.005, scale, true, 2);
+  const PairOutputs before = forces(reused, c, pool);
+  reused.set_coefficients(coefficients(0.01));
+  fresh.configure(coefficients(0.01), 2, 4.5, 1.0, 0.005, scale, true, 2);
+  const PairOutputs after = forces(reused, c, pool), expected = forces(fresh, c, pool);
+  EXPECT_EQ(after.f, expected.f);
+  EXPECT_TRUE(after.virial == expected.virial);
+  EXPECT_TRUE(after.energy == expected.energy);
+  EXPECT_NE(after.f, before.f);  // the new epsilon is in use, not the old one
+  EXPECT_EQ(reused.coeff(1, 1).epsilon, 0.015);
+}
+
+TEST(PairForces, CoefficientsForAnotherNumberOfTypesAreRefused) {
+  PairForces pf;
+  pf.configure(coefficients(1.0), 2, 4.5, 1.0, 0.005, FixedPointScale::make(1.0, 1.0), false, 1);
+  EXPECT_THROW(pf.set_coefficients(std::vector<PairCoeff>(9)), Error);
+  EXPECT_EQ(pf.coeff(1, 1).epsilon, 1.5);  // unchanged
+}
+
+}  // namespace
+}  // namespace fpk
