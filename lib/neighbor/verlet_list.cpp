@@ -45,6 +45,15 @@ inline uint32_t cell_index(double fx, double fy, double fz, int cells) {
   return static_cast<uint32_t>((c[0] * cells + c[1]) * cells + c[2]);
 }
 
+// The grid coordinates of cell number c: the inverse of cell_index's numbering.
+struct CellCoords {
+  int x, y, z;
+};
+inline CellCoords cell_coords(size_t c, int cells) {
+  const size_t side = static_cast<size_t>(cells);
+  return {static_cast<int>(c / (side * side)), static_cast<int>((c / side) % side), static_cast<int>(c % side)};
+}
+
 // Makes room for `need` entries in a list piece. The pieces keep their capacity from build to build (the join
 // shrinks the list's size, never its capacity), so this reallocates rarely; by a quarter, not the doubling of
 // std::vector::resize, because at a million spheres the list is the largest array there is, and a reallocation
@@ -231,10 +240,8 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       scan(all.data(), all.size());
       return;
     }
-    const uint32_t ci = grid_.cell_of[i];
-    const int cz = static_cast<int>(ci % cells);
-    const int cy = static_cast<int>((ci / cells) % cells);
-    const int cx = static_cast<int>(ci / (static_cast<size_t>(cells) * cells));
+    const CellCoords at = cell_coords(grid_.cell_of[i], cells);
+    const int cx = at.x, cy = at.y, cz = at.z;
     SlotRun runs[27];  // cell order: runs of slots > i, scanned in one call
     size_t nruns = 0, room = 8;
     auto add_run = [&](size_t lo, size_t hi) {
@@ -392,9 +399,8 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
     for (size_t i = lo; i < hi; ++i) {
       const int a = s.type[i];
       const int32_t bi = s.body[i];
-      const uint32_t ci = grid_.cell_of[i];
-      const int cz = static_cast<int>(ci % cells), cy = static_cast<int>((ci / cells) % cells),
-                cx = static_cast<int>(ci / (static_cast<size_t>(cells) * cells));
+      const CellCoords at = cell_coords(grid_.cell_of[i], cells);
+      const int cx = at.x, cy = at.y, cz = at.z;
       for (int b = 0; b < nt; ++b) {
         if (per_type[b] == 0 || !searches(a, b)) continue;
         const double cut2 = list_cut2_[a * nt + b];
@@ -556,8 +562,8 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
     double other = near[c];
     if (!(near[c] > first[c])) {
       other = 0.0;
-      const int cz = static_cast<int>(c % side), cy = static_cast<int>((c / side) % side),
-                cx = static_cast<int>(c / stride[0]);
+      const CellCoords at = cell_coords(c, cells);
+      const int cx = at.x, cy = at.y, cz = at.z;
       for (int ox = -2; ox <= 2; ++ox)
         for (int oy = -2; oy <= 2; ++oy)
           for (int oz = -2; oz <= 2; ++oz) {
