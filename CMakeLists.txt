@@ -46,6 +46,12 @@ target_include_directories(fillerpack_core PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(fillerpack_core PUBLIC Threads::Threads)
 target_compile_definitions(fillerpack_core PUBLIC FPK_VERSION_STRING="${PROJECT_VERSION}")
 
+# The integrator's sphere passes vectorise only when GCC may if-convert their range tests (an ordered comparison
+# may raise an FP exception flag, so under -ftrapping-math it keeps them as branches). -fno-trapping-math changes
+# no value, only whether exception flags may be raised speculatively, and nothing here reads or traps on them.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/integrate/point_kernels.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-trapping-math")
+
 # The pair kernel is also compiled for x86-64-v3 (AVX2) and x86-64-v4 (AVX-512) and picked at run time
 # (lib/force/pair_kernel.h): the same bits, wider vectors. FPK_KERNEL_ISA=generic turns this off.
 set(FPK_KERNEL_ISA "auto" CACHE STRING "Pair kernels: auto (x86-64 multi-versioned) or generic")

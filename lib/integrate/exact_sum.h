@@ -15,6 +15,28 @@
 
 namespace fpk {
 
+// The vectorisable form of ExactSum::add: floor(x) for x = term * to_fixed() split into three 32-bit limbs,
+// each summed in 64 bits (no 128-bit lanes; fewer than 2^31 terms of < 2^32 cannot wrap). Every step is exact
+// in double: x 2^-64 and x 2^-32 are power-of-two scalings, and subtracting the truncated top part of x only
+// removes bits of x. A term out of range (or NaN, or negative) sets bad and adds nothing, as in ExactSum::add.
+struct ExactLimbs {
+  uint64_t low = 0, mid = 0, high = 0;
+  bool bad = false;
+};
+
+inline void add_to_limbs(double x, uint64_t& low, uint64_t& mid, uint64_t& high, uint32_t& bad) {
+  const bool ok = (x >= 0.0) & (x < 0x1p94);
+  bad |= static_cast<uint32_t>(!ok);
+  const double v = ok ? x : 0.0;  // no conversion of an out-of-range double
+  const int64_t h = static_cast<int64_t>(v * 0x1p-64);
+  const double rest = v - static_cast<double>(h) * 0x1p64;
+  const int64_t m = static_cast<int64_t>(rest * 0x1p-32);
+  const int64_t l = static_cast<int64_t>(rest - static_cast<double>(m) * 0x1p32);
+  high += static_cast<uint64_t>(h);
+  mid += static_cast<uint64_t>(m);
+  low += static_cast<uint64_t>(l);
+}
+
 class ExactSum {
  public:
   explicit ExactSum(double unit) : to_fixed_(0x1p64 / unit), from_fixed_(unit * 0x1p-64) {}
@@ -31,6 +53,13 @@ class ExactSum {
     const int64_t low = static_cast<int64_t>(x - static_cast<double>(high) * 0x1p32);
     acc_ += (static_cast<unsigned __int128>(high) << 32) + static_cast<uint64_t>(low);
   }
+  // The terms of a loop that kept floor(term / unit 2^64) in limbs (add_to_limbs): the same bits as adding
+  // those terms one by one.
+  void add(const ExactLimbs& l) {
+    acc_ += (static_cast<unsigned __int128>(l.high) << 64) + (static_cast<unsigned __int128>(l.mid) << 32) + l.low;
+    bad_ = bad_ || l.bad;
+  }
+  double to_fixed() const { return to_fixed_; }
   void add(const ExactSum& other) {
     acc_ += other.acc_;
     bad_ = bad_ || other.bad_;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "integrate/exact_sum.h"
+#include "integrate/point_kernels.h"
 #include "integrate/rigid_rotation.h"
 #include "math/det_math.h"
 #include "parallel/thread_pool.h"
@@ -16,14 +17,6 @@ void barostat_kick(System& s, size_t bodies, const Params& p, double pressure, d
   const double n = static_cast<double>(bodies);
   s.eta += h * s.volume() * (pressure - p.pressure) / (p.tau_p * p.tau_p * n * p.kT);
 }
-
-// x - box floor(x / box). Most positions stay inside the box over a step: for 0 < x < box (1 - 2^-40) the
-// quotient is below 1, floor gives 0 and the result is x itself, so the division is skipped with the same bits.
-struct Wrap {
-  double box, inside;
-  explicit Wrap(double b) : box(b), inside(b * (1.0 - 0x1p-40)) {}
-  double operator()(double x) const { return x > 0.0 && x < inside ? x : x - box * std::floor(x / box); }
-};
 
 // The barostat flow over h with eta fixed, solved exactly: dR/dt = P/M + eta R, dP/dt = -eta P gives
 // R <- e^(x) R + h sinh(x)/x P/M and P <- e^(-x) P with x = eta h; the box side grows by e^(x).
@@ -77,22 +70,28 @@ void kick_rotate_drift(System& s, const BodyLoads& loads, double half, double h,
   s.box = d.box;
 }
 
-// Sum over bodies of term(i) >= 0, each term computed on the pool's threads (term may also update body i), in
-// fixed point (exact_sum.h): the same bits for any thread count and any order of the bodies.
-template <class Term>
-double sum_over_bodies(size_t nb, double unit, ThreadPool* pool, const Term& term) {
-  auto range_sum = [&](size_t lo, size_t hi) {
-    ExactSum sum(unit);
-    for (size_t i = lo; i < hi; ++i) sum.add(term(i));
-    return sum;
-  };
-  if (!pool || pool->size() == 1) return range_sum(0, nb).value();
+// A sum over bodies in fixed point (exact_sum.h), add_range(lo, hi, sum) adding the terms of bodies [lo, hi) on
+// the pool's threads: the same bits for any thread count and any order of the bodies.
+template <class AddRange>
+double sum_over_ranges(size_t nb, double unit, ThreadPool* pool, const AddRange& add_range) {
+  ExactSum total(unit);
+  if (!pool || pool->size() == 1) {
+    add_range(size_t{0}, nb, total);
+    return total.value();
+  }
   const int parts = pool->size();
   std::vector<ExactSum> partial(parts, ExactSum(unit));
-  pool->run([&](int t) { partial[t] = range_sum(nb * t / parts, nb * (t + 1) / parts); });
-  ExactSum total(unit);
+  pool->run([&](int t) { add_range(nb * t / parts, nb * (t + 1) / parts, partial[t]); });
   for (const ExactSum& p : partial) total.add(p);
   return total.value();
+}
+
+// Sum over bodies of term(i) >= 0, each term computed on the pool's threads (term may also update body i).
+template <class Term>
+double sum_over_bodies(size_t nb, double unit, ThreadPool* pool, const Term& term) {
+  return sum_over_ranges(nb, unit, pool, [&](size_t lo, size_t hi, ExactSum& sum) {
+    for (size_t i = lo; i < hi; ++i) sum.add(term(i));
+  });
 }
 
 // The closing half kicks; returns sum P^2 / M of the kicked momenta.
@@ -171,10 +170,30 @@ struct PointSlot {
   void set_P(const Vec3& p) const { b.px[j] = p.x; b.py[j] = p.y; b.pz[j] = p.z; }
 };
 
+// Spheres [lo, hi) of b for the vectorised passes (point_kernels.h), with the fixed-point forces if with_force.
+PointArrays point_arrays(const System& s, const PointBodies& b, bool with_force, size_t lo, size_t hi) {
+  const bool one_template = s.templates.size() == 1;
+  return {b.x + lo, b.y + lo, b.z + lo, b.px + lo, b.py + lo, b.pz + lo,
+          with_force ? b.fixed_force->data() + 3 * lo : nullptr, b.fixed_to_force,
+          one_template ? nullptr : b.templ + lo, hi - lo};
+}
+
+// Whether the forces are the fixed-point array the vectorised passes read (not forces saved by id, not none).
+bool fixed_forces(const PointBodies& b) { return b.saved_force->empty() && !b.fixed_force->empty(); }
+
 // The drift over h, after a kick of `kick` x the force if with_kick (velocity Verlet's opening half kick).
 void points_kick_drift(System& s, const PointBodies& b, bool with_kick, double kick, double h, ThreadPool* pool) {
   const Drift d(s, h);
   const std::vector<double> inv_mass = inverse_masses(s);
+  if (!with_kick || fixed_forces(b)) {
+    std::vector<double> flow_over_mass(inv_mass.size());
+    for (size_t k = 0; k < inv_mass.size(); ++k) flow_over_mass[k] = d.flow * inv_mass[k];
+    parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
+      kick_drift_points(point_arrays(s, b, with_kick, lo, hi), kick, d.grow, d.shrink, flow_over_mass.data(), d.wrap);
+    });
+    s.box = d.box;
+    return;
+  }
   parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
     for (size_t j = lo; j < hi; ++j) {
       const PointSlot slot{b, j};
@@ -189,6 +208,13 @@ void points_kick_drift(System& s, const PointBodies& b, bool with_kick, double k
 }
 
 double points_kick_and_sum_kinetic(const System& s, const PointBodies& b, double half, double kT, ThreadPool* pool) {
+  if (fixed_forces(b)) {
+    std::vector<double> mass(s.templates.size());
+    for (size_t k = 0; k < mass.size(); ++k) mass[k] = s.templates[k].mass;
+    return sum_over_ranges(b.count, kT, pool, [&](size_t lo, size_t hi, ExactSum& sum) {
+      kick_sum_points(point_arrays(s, b, true, lo, hi), half, mass.data(), sum);
+    });
+  }
   return sum_over_bodies(b.count, kT, pool, [&](size_t j) {
     const PointSlot slot{b, j};
     Vec3 P = slot.P();

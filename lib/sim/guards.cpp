@@ -7,6 +7,7 @@
 #include <string>
 
 #include "math/det_math.h"
+#include "math/target_clones.h"
 #include "model/sizes.h"
 #include "sim/compression.h"
 #include "neighbor/distance_kernels.h"
@@ -28,6 +29,15 @@ int exponent_of(const Params& p, int a, int b) {
   for (const ExponentOverride& o : p.n_overrides)
     if ((o.type_a == a && o.type_b == b) || (o.type_a == b && o.type_b == a)) return o.n;
   return p.n;
+}
+
+// Whether x[0 .. n) are all finite: |x| <= DBL_MAX fails for infinities and NaN, and unlike std::isfinite it lets
+// GCC vectorise the loop (this scan runs every step, before the neighbour list reads the positions).
+FPK_CLONES
+bool all_finite(const double* __restrict x, size_t n) {
+  uint32_t bad = 0;
+  for (size_t k = 0; k < n; ++k) bad |= static_cast<uint32_t>(!(std::fabs(x[k]) <= std::numeric_limits<double>::max()));
+  return bad == 0;
 }
 
 bool finite3(double a, double b, double c) { return std::isfinite(a) && std::isfinite(b) && std::isfinite(c); }
@@ -252,12 +262,9 @@ void guard_state(const System& s, const Params& p, double max_cut, ThreadPool* p
 void guard_point_state(const PointBodies& b, const System& s, const Params& p, double max_cut, ThreadPool* pool) {
   std::atomic<bool> nonfinite{false};
   parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
-    bool any = false;
-    for (size_t j = lo; j < hi; ++j) {
-      const double v[6] = {b.x[j], b.y[j], b.z[j], b.px[j], b.py[j], b.pz[j]};
-      for (double x : v) any |= !std::isfinite(x);
-    }
-    if (any) nonfinite.store(true);
+    bool finite = true;
+    for (const double* v : {b.x, b.y, b.z, b.px, b.py, b.pz}) finite = finite && all_finite(v + lo, hi - lo);
+    if (!finite) nonfinite.store(true);
   });
   judge_state(nonfinite.load(), s, p, max_cut, [&] {
     // the slots are in cell order: the body named is the lowest id at fault, as guard_state names it
