@@ -96,17 +96,18 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   pool.run([&](int t) {
     ThreadState& ts = threads_[t];
     const size_t lo = bounds[t], hi = bounds[t + 1];
-    if (!reach_known) blocks_reached(list, lo, hi, n, ts.spill_blocks, ts.spill_at);
+    if (!reach_known) {
+      blocks_reached(list, lo, hi, n, ts.spill_blocks, ts.spill_at);
+      ts.longest = 0;
+      for (size_t i = lo; i < hi; ++i) ts.longest = std::max<size_t>(ts.longest, offsets[i + 1] - offsets[i]);
+    }
     std::fill(out.f.begin() + 3 * lo, out.f.begin() + 3 * hi, int64_t{0});
     const size_t need = 3 * ts.spill_blocks.size() * PairKernelState::kSpillBlock;
     // The reach changes a little at every rebuild: room for an eighth more, so that the buffer is not
     // reallocated (and the allocator's heap fragmented) each time it grows by a block.
     if (ts.spill.capacity() < need) ts.spill.reserve(need + need / 8);
     ts.spill.assign(need, 0);
-    size_t longest = 0;
-    for (size_t i = bounds[t]; i < bounds[t + 1]; ++i)
-      longest = std::max<size_t>(longest, offsets[i + 1] - offsets[i]);
-    ts.scratch.prepare(ts.k, out.f.data(), longest);
+    ts.scratch.prepare(ts.k, out.f.data(), ts.longest);
     ts.k.own_lo = lo;
     ts.k.own_hi = hi;
     ts.k.spill = need > 0 ? ts.spill.data() : nullptr;

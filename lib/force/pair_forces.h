@@ -66,11 +66,13 @@ class PairForces {
     std::vector<int64_t> spill;
     std::vector<uint32_t> spill_blocks;  // the blocks of slots outside its own that the thread's pairs reach
     std::vector<uint32_t> spill_at;      // per block of slots: where it starts in spill (PairKernelState)
+    size_t longest = 0;                  // the longest neighbour list of the thread's spheres
     std::vector<double> min_r2;  // ntypes^2, by ordered type pair
     PairKernelScratch scratch;
     PairKernelState k;
   };
-  // The list build (VerletList::build_stamp()) and thread count that the threads' reaches were found for.
+  // The list build (VerletList::build_stamp()) and thread count that the threads' reaches (and longest lists)
+  // were found for.
   uint64_t reach_stamp_ = 0;
   int reach_threads_ = 0;
 

@@ -583,11 +583,10 @@ std::vector<size_t> VerletList::partition(int parts) const {
   std::vector<size_t> bounds(parts + 1, n);
   bounds[0] = 0;
   const size_t total = pair_count();
-  size_t i = 0;
-  for (int p = 1; p < parts; ++p) {
+  for (int p = 1; p < parts; ++p) {  // the first sphere whose pairs start at or past the share's target
     const size_t target = total * p / parts;
-    while (i < n && offsets_[i] < target) ++i;
-    bounds[p] = i;
+    bounds[p] = static_cast<size_t>(std::lower_bound(offsets_.begin() + bounds[p - 1], offsets_.begin() + n, target) -
+                                    offsets_.begin());
   }
   return bounds;
 }
