@@ -1,5 +1,6 @@
 #include "integrate/integrator.h"
 
+#include <atomic>
 #include <cmath>
 
 #include "integrate/exact_sum.h"
@@ -188,9 +189,13 @@ void points_kick_drift(System& s, const PointBodies& b, bool with_kick, double k
   if (!with_kick || fixed_forces(b)) {
     std::vector<double> flow_over_mass(inv_mass.size());
     for (size_t k = 0; k < inv_mass.size(); ++k) flow_over_mass[k] = d.flow * inv_mass[k];
+    std::atomic<bool> nonfinite{false};
     parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
-      kick_drift_points(point_arrays(s, b, with_kick, lo, hi), kick, d.grow, d.shrink, flow_over_mass.data(), d.wrap);
+      if (!kick_drift_points(point_arrays(s, b, with_kick, lo, hi), kick, d.grow, d.shrink, flow_over_mass.data(),
+                             d.wrap))
+        nonfinite.store(true);
     });
+    if (b.drift_finite) *b.drift_finite = !nonfinite.load();
     s.box = d.box;
     return;
   }

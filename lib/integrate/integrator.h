@@ -65,6 +65,9 @@ struct PointBodies {
   const std::vector<int64_t>* fixed_force;
   double fixed_to_force;
   const std::vector<Vec3>* saved_force;
+  // Where the vectorised drift records that every position and momentum it wrote is finite (set to true only
+  // then; null: not recorded). The caller's per-step guard may then skip its own scan of the same arrays.
+  bool* drift_finite = nullptr;
 
   Vec3 force(size_t j) const {
     if (!saved_force->empty()) return (*saved_force)[id[j]];

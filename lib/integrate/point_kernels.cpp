@@ -1,5 +1,8 @@
 #include "integrate/point_kernels.h"
 
+#include <initializer_list>
+#include <limits>
+
 #include "math/target_clones.h"
 
 namespace fpk {
@@ -9,6 +12,8 @@ namespace {
 // Blocks of this many spheres: a block with a sphere that left the box is wrapped again one coordinate at a
 // time, which at a few crossings per step costs little next to the vector loop.
 constexpr size_t kBlock = 128;
+
+constexpr double kMaxFinite = std::numeric_limits<double>::max();  // |x| <= this: x is finite
 
 // The loops, without branches in their bodies (each variant of kick and templates is its own loop). The arrays
 // are parameters: GCC vectorises loops over restrict parameters, not over restrict copies of struct members.
@@ -29,22 +34,27 @@ inline uint32_t kick_drift_block(double* __restrict x, double* __restrict y, dou
     }
     const double fm = ManyTemplates ? flow_over_mass[templ[j]] : fm0;
     const double rx = grow * x[j] + fm * qx, ry = grow * y[j] + fm * qy, rz = grow * z[j] + fm * qz;
-    px[j] = shrink * qx;
-    py[j] = shrink * qy;
-    pz[j] = shrink * qz;
+    const double nx = shrink * qx, ny = shrink * qy, nz = shrink * qz;
+    px[j] = nx;
+    py[j] = ny;
+    pz[j] = nz;
     x[j] = rx;
     y[j] = ry;
     z[j] = rz;
+    // A position outside the box (or not finite: every comparison fails), or a momentum that is not finite.
     out |= static_cast<uint32_t>(!(rx > 0.0)) | static_cast<uint32_t>(!(rx < inside)) |
            static_cast<uint32_t>(!(ry > 0.0)) | static_cast<uint32_t>(!(ry < inside)) |
-           static_cast<uint32_t>(!(rz > 0.0)) | static_cast<uint32_t>(!(rz < inside));
+           static_cast<uint32_t>(!(rz > 0.0)) | static_cast<uint32_t>(!(rz < inside)) |
+           static_cast<uint32_t>(!(std::fabs(nx) <= kMaxFinite)) | static_cast<uint32_t>(!(std::fabs(ny) <= kMaxFinite)) |
+           static_cast<uint32_t>(!(std::fabs(nz) <= kMaxFinite));
   }
   return out;
 }
 
 template <bool Kick, bool ManyTemplates>
-inline void kick_drift_all(const PointArrays& a, double kick, double grow, double shrink, const double* flow_over_mass,
+inline bool kick_drift_all(const PointArrays& a, double kick, double grow, double shrink, const double* flow_over_mass,
                            const Wrap& wrap) {
+  bool finite = true;
   for (size_t lo = 0; lo < a.n; lo += kBlock) {
     const size_t m = lo + kBlock < a.n ? kBlock : a.n - lo;
     const uint32_t left = kick_drift_block<Kick, ManyTemplates>(
@@ -55,8 +65,10 @@ inline void kick_drift_all(const PointArrays& a, double kick, double grow, doubl
       a.x[j] = wrap(a.x[j]);
       a.y[j] = wrap(a.y[j]);
       a.z[j] = wrap(a.z[j]);
+      for (const double v : {a.x[j], a.y[j], a.z[j], a.px[j], a.py[j], a.pz[j]}) finite = finite && std::isfinite(v);
     }
   }
+  return finite;
 }
 
 template <bool ManyTemplates>
@@ -85,12 +97,12 @@ inline ExactLimbs kick_sum_loop(const PointArrays& a, double half, const double*
 }  // namespace
 
 FPK_CLONES
-void kick_drift_points(const PointArrays& a, double kick, double grow, double shrink, const double* flow_over_mass,
+bool kick_drift_points(const PointArrays& a, double kick, double grow, double shrink, const double* flow_over_mass,
                        const Wrap& wrap) {
-  if (a.f && a.templ) kick_drift_all<true, true>(a, kick, grow, shrink, flow_over_mass, wrap);
-  else if (a.f) kick_drift_all<true, false>(a, kick, grow, shrink, flow_over_mass, wrap);
-  else if (a.templ) kick_drift_all<false, true>(a, kick, grow, shrink, flow_over_mass, wrap);
-  else kick_drift_all<false, false>(a, kick, grow, shrink, flow_over_mass, wrap);
+  if (a.f && a.templ) return kick_drift_all<true, true>(a, kick, grow, shrink, flow_over_mass, wrap);
+  if (a.f) return kick_drift_all<true, false>(a, kick, grow, shrink, flow_over_mass, wrap);
+  if (a.templ) return kick_drift_all<false, true>(a, kick, grow, shrink, flow_over_mass, wrap);
+  return kick_drift_all<false, false>(a, kick, grow, shrink, flow_over_mass, wrap);
 }
 
 FPK_CLONES

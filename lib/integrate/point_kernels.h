@@ -31,7 +31,8 @@ struct PointArrays {
 };
 
 // P += kick F (no kick when f is null), R <- grow R + flow_over_mass[templ] P, P <- shrink P, R wrapped.
-void kick_drift_points(const PointArrays& a, double kick, double grow, double shrink, const double* flow_over_mass,
+// Returns whether every R and P it wrote is finite.
+bool kick_drift_points(const PointArrays& a, double kick, double grow, double shrink, const double* flow_over_mass,
                        const Wrap& wrap);
 
 // P += half F; adds P^2 / mass[templ] to sum (see ExactSum).

@@ -259,9 +259,10 @@ void guard_state(const System& s, const Params& p, double max_cut, ThreadPool* p
   });
 }
 
-void guard_point_state(const PointBodies& b, const System& s, const Params& p, double max_cut, ThreadPool* pool) {
+void guard_point_state(const PointBodies& b, const System& s, const Params& p, double max_cut, ThreadPool* pool,
+                       bool known_finite) {
   std::atomic<bool> nonfinite{false};
-  parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
+  if (!known_finite) parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
     bool finite = true;
     for (const double* v : {b.x, b.y, b.z, b.px, b.py, b.pz}) finite = finite && all_finite(v + lo, hi - lo);
     if (!finite) nonfinite.store(true);

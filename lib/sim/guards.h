@@ -101,8 +101,10 @@ double recommended_dt(const System& system, const Params& params);
 void guard_state(const System& s, const Params& p, double max_cut, ThreadPool* pool = nullptr);
 
 // guard_state for free spheres in their compact state (integrate/integrator.h), with the same message.
+// known_finite: the drift that wrote the arrays found every value finite (PointBodies::drift_finite), so only
+// the box and eta are checked.
 void guard_point_state(const PointBodies& b, const System& s, const Params& p, double max_cut,
-                       ThreadPool* pool = nullptr);
+                       ThreadPool* pool = nullptr, bool known_finite = false);
 
 // Periodic guards (see the top of this file). coords must be the sphere positions of s.
 void guard_periodic(const System& s, const Params& p, const ContactScan& scan, const SphereCoords& coords,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "integrate/exact_sum.h"
 #include "integrate/rigid_rotation.h"
@@ -277,7 +278,7 @@ void Simulation::expand() {
 
 PointBodies Simulation::points() {
   return {x_.data(), y_.data(), z_.data(), px_.data(), py_.data(), pz_.data(), slot_template_.data(),
-          slot_id_.data(), slot_id_.size(), &out_.f, scale_.fixed_to_force, &saved_force_};
+          slot_id_.data(), slot_id_.size(), &out_.f, scale_.fixed_to_force, &saved_force_, &drift_finite_};
 }
 
 void Simulation::for_each_body(const std::function<void(const Body&, const Vec3&, const Vec3&)>& fn) const {
@@ -433,7 +434,7 @@ void Simulation::rebuild_neighbours(double box) {
 
 void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForces& forces, uint64_t seed) {
   if (par_.guards) {  // before the neighbour list sees a non-finite position
-    if (compact_) guard_point_state(points(), s, par_, list_.max_cut(), pool_.get());
+    if (compact_) guard_point_state(points(), s, par_, list_.max_cut(), pool_.get(), std::exchange(drift_finite_, false));
     else guard_state(s, par_, list_.max_cut(), pool_.get());
   } else if (!(s.box > 2.0 * list_.max_cut())) {  // the message is only built when it is needed
     throw GuardError("step " + std::to_string(s.step) + ": the box (side " + std::to_string(s.box) +
@@ -512,6 +513,11 @@ void Simulation::step() {
   const auto t0 = std::chrono::steady_clock::now();
   const Params& p = step_params(par_, compression_, sys_.step, step_par_);
   const LoadsFunction loads_fn = [this](const System& s, BodyLoads& l) { compute_loads(s, l); };
+  struct ForgetDrift {  // the drift's finding is for this step's force evaluation only, also if it throws
+    bool& finite;
+    ~ForgetDrift() { finite = false; }
+  } forget{drift_finite_};
+  drift_finite_ = false;
   last_pressure_ = compact_ ? advance_points(sys_, [this] { return points(); }, p, loads_, loads_fn, pool_.get(), &kinetic_cache_)
                             : advance(sys_, p, loads_, loads_fn, pool_.get(), &kinetic_cache_);
   if (par_.guards && sys_.step % kGuardEvery == 0 && sys_.step > kGuardSettleSteps) {

@@ -178,6 +178,9 @@ class Simulation {
   std::vector<int32_t> slot_template_;
   Quat point_q_, point_pi_;           // every body's q and pi (they never change for a free sphere)
   std::vector<Vec3> saved_force_;     // compact: forces by body id while out_ does not hold them (see PointBodies)
+  // True from a drift within step() that found every position and momentum finite until the guard before the
+  // next force evaluation reads it (PointBodies::drift_finite); false at any other time.
+  bool drift_finite_ = false;
 
   std::vector<char> used_types_;          // some body has a sphere of this type
   std::vector<long long> template_count_; // bodies per template

@@ -26,9 +26,10 @@ struct PointState {
   std::vector<Vec3> saved;
   static constexpr double kFixedToForce = 0x1p-32;
 
+  bool drift_finite = false;
   PointBodies view() {
     return {x.data(), y.data(), z.data(), px.data(), py.data(), pz.data(), templ.data(), id.data(), x.size(),
-            &fixed, kFixedToForce, &saved};
+            &fixed, kFixedToForce, &saved, &drift_finite};
   }
   // Forces that depend on the step and the slot; by id as well when `by_id` (the reference).
   void set_forces(uint64_t step, bool by_id) {
@@ -158,6 +159,33 @@ TEST(PointPasses, VectorisedStepsMatchTheBodyLoopBitForBitWithThreeTemplates) {
 TEST(PointPasses, VectorisedStepsOnTwoThreadsMatchTheBodyLoopBitForBit) {
   ThreadPool pool(2);
   expect_passes_match_body_loop(3, &pool);
+}
+
+// The drift reports whether it wrote only finite values (the per-step guard then skips its scan): true for a
+// finite state, false when one momentum or one position is infinite or NaN, wherever it sits in the blocks.
+TEST(PointPasses, DriftReportsWhetherEveryValueItWroteIsFinite) {
+  const Params p = npt_params();
+  auto drift_finite_with = [&](size_t slot, int component, double value) {
+    PointState st = start_state(2);
+    System s = point_system(2);
+    st.set_forces(0, false);
+    std::vector<double>* arrays[6] = {&st.x, &st.y, &st.z, &st.px, &st.py, &st.pz};
+    if (component >= 0) (*arrays[component])[slot] = value;
+    BodyLoads loads;
+    bool seen = true;
+    advance_points(s, [&] { return st.view(); }, p, loads, [&](const System& sys, BodyLoads&) {
+      seen = st.drift_finite;  // what the drift of this step recorded
+      st.set_forces(sys.step, false);
+    });
+    return seen;
+  };
+  EXPECT_TRUE(drift_finite_with(0, -1, 0.0));
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  for (size_t slot : {size_t{0}, size_t{500}, size_t{1002}})
+    for (int component = 0; component < 6; ++component) {
+      EXPECT_FALSE(drift_finite_with(slot, component, nan)) << "slot " << slot << " component " << component;
+      EXPECT_FALSE(drift_finite_with(slot, component, inf)) << "slot " << slot << " component " << component;
+    }
 }
 
 // Both sums of the same terms, the same bits.
