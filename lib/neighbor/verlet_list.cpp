@@ -509,10 +509,14 @@ bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* po
   // Two spheres of cells three or more apart were at least two cells (each >= r_c + skin) apart at the build.
   const double far_allowed = 2.0 * ref_box_ / std::max(1, grid_.side) - max_cut_ * (1.0 + shrink);
   if (!cell_ordered_ || !(2.0 * delta < far_allowed)) return true;
-  return needs_rebuild_by_cells(s, box, allowed, pool);
+  // Two spheres of cells two apart were at least one cell apart: they may together move a cell's width less the
+  // cutoff (more than the skin when the grid's cells are wider than the list range).
+  const double next_allowed = std::max(allowed, ref_box_ / std::max(1, grid_.side) - max_cut_ * (1.0 + shrink));
+  return needs_rebuild_by_cells(s, box, allowed, grid_.side >= 5 ? next_allowed : allowed, pool);
 }
 
-bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, ThreadPool* pool) const {
+bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, double next_allowed,
+                                        ThreadPool* pool) const {
   // Largest and second largest displacement (L0 |s - s0|) of the spheres each cell held at the build.
   const int cells = grid_.side;
   const size_t ncell = static_cast<size_t>(cells) * cells * cells;
@@ -539,41 +543,45 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
       }
     }
   });
-  // near[c]: the largest of first[] over the 5 x 5 x 5 cells around c (periodic), one axis at a time. Spheres of
-  // cells within two of each other bound delta_i + delta_j by first + first (second + first in one cell); those
-  // further apart are covered by far_allowed.
-  std::vector<double> near = first;
+  // near1[c], near2[c]: the largest of first[] over the 3 x 3 x 3 and the 5 x 5 x 5 cells around c (periodic),
+  // by max filters of width 3 one axis at a time (twice for 5). Spheres of cells within one of each other bound
+  // delta_i + delta_j by allowed, of cells two apart by next_allowed; those further apart are covered by
+  // far_allowed (needs_rebuild).
   const size_t side = static_cast<size_t>(cells);
   const size_t stride[3] = {side * side, side, 1};
-  std::vector<double> line(side + 4);
-  for (int axis = 0; axis < 3; ++axis) {
-    const size_t step = stride[axis], outer = stride[(axis + 1) % 3], inner = stride[(axis + 2) % 3];
-    for (size_t a = 0; a < side; ++a)
-      for (size_t b = 0; b < side; ++b) {
-        double* v = near.data() + a * outer + b * inner;
-        for (size_t k = 0; k < side + 4; ++k) line[k] = v[((k + side - 2) % side) * step];  // two cells of wrap each side
-        for (size_t k = 0; k < side; ++k)
-          v[k * step] = std::max(std::max(std::max(line[k], line[k + 1]), std::max(line[k + 3], line[k + 4])), line[k + 2]);
-      }
-  }
-  for (size_t c = 0; c < ncell; ++c) {
-    if (first[c] + near[c] < allowed) continue;
-    // The largest around c may be c's own: then the other cells' largest, one by one.
-    double other = near[c];
-    if (!(near[c] > first[c])) {
-      other = 0.0;
-      const CellCoords at = cell_coords(c, cells);
-      const int cx = at.x, cy = at.y, cz = at.z;
-      for (int ox = -2; ox <= 2; ++ox)
-        for (int oy = -2; oy <= 2; ++oy)
-          for (int oz = -2; oz <= 2; ++oz) {
-            if (ox == 0 && oy == 0 && oz == 0) continue;
-            const size_t b = ((cx + ox + cells) % cells) * stride[0] + ((cy + oy + cells) % cells) * stride[1] +
-                             (cz + oz + cells) % cells;
-            other = std::max(other, first[b]);
-          }
+  std::vector<double> line(side + 2);
+  auto max_filter_3 = [&](std::vector<double>& v) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const size_t step = stride[axis], outer = stride[(axis + 1) % 3], inner = stride[(axis + 2) % 3];
+      for (size_t a = 0; a < side; ++a)
+        for (size_t b = 0; b < side; ++b) {
+          double* w = v.data() + a * outer + b * inner;
+          for (size_t k = 0; k < side + 2; ++k) line[k] = w[((k + side - 1) % side) * step];  // one cell of wrap each side
+          for (size_t k = 0; k < side; ++k) w[k * step] = std::max(std::max(line[k], line[k + 2]), line[k + 1]);
+        }
     }
-    if (!(first[c] + std::max(second[c], other) < allowed)) return true;
+  };
+  std::vector<double> near1 = first;
+  max_filter_3(near1);
+  std::vector<double> near2 = near1;
+  max_filter_3(near2);
+  for (size_t c = 0; c < ncell; ++c) {
+    if (first[c] + near1[c] < allowed && first[c] + near2[c] < next_allowed) continue;
+    // The largest around c may be c's own: then the other cells' largest, one by one, by distance.
+    double within_one = 0.0, two_apart = 0.0;
+    const CellCoords at = cell_coords(c, cells);
+    for (int ox = -2; ox <= 2; ++ox)
+      for (int oy = -2; oy <= 2; ++oy)
+        for (int oz = -2; oz <= 2; ++oz) {
+          if (ox == 0 && oy == 0 && oz == 0) continue;
+          const size_t b = ((at.x + ox + cells) % cells) * stride[0] + ((at.y + oy + cells) % cells) * stride[1] +
+                           (at.z + oz + cells) % cells;
+          const int distance = std::max(std::max(std::abs(ox), std::abs(oy)), std::abs(oz));
+          double& m = distance <= 1 ? within_one : two_apart;
+          m = std::max(m, first[b]);
+        }
+    if (!(first[c] + std::max(second[c], within_one) < allowed)) return true;
+    if (!(first[c] + two_apart < next_allowed)) return true;
   }
   return false;
 }

@@ -97,7 +97,8 @@ class VerletList {
   void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
   void reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts);
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const;
-  bool needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, ThreadPool* pool) const;
+  bool needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, double next_allowed,
+                              ThreadPool* pool) const;
 
   std::vector<uint32_t> offsets_;
   std::vector<std::vector<uint32_t>> pieces_;  // piece t: spheres [piece_first_[t], piece_first_[t + 1])

@@ -246,8 +246,9 @@ TEST(VerletList, InCellOrderOnlyNearbyPairsOfMovedSpheresForceARebuild) {
 // What the rebuild rule promises: while it says no rebuild, every pair within its cutoff is in the list. Against
 // all pairs, after random moves: in even trials a pair from just outside the list range is brought inside the
 // cutoff (each sphere moving less than the skin), in odd ones a few spheres move a lot; with box changes.
-TEST(VerletList, NoPairWithinTheCutoffIsMissedWhileNoRebuildIsDue) {
-  const double box = 24.0, skin = 0.4, cut = 1.0;
+// two_apart: the pairs pulled in are only those of cells two apart (the grid's cells are box / side wide).
+void expect_no_pair_missed_while_no_rebuild_is_due(double box, int two_apart_side = 0) {
+  const double skin = 0.4, cut = 1.0;
   VerletList list;
   list.configure({cut}, 1, skin);
   const Cloud built = in_cell_order(single_spheres(1500, box, 43), list, box);
@@ -262,9 +263,21 @@ TEST(VerletList, NoPairWithinTheCutoffIsMissedWhileNoRebuildIsDue) {
     for (size_t j = i + 1; j < n; ++j) {
       double d[3];
       const double r = separation(built, i, j, box, d);
-      if (r > cut + skin && r < cut + skin + 0.1) outside.push_back({i, j});
+      if (!(r > cut + skin && r < cut + skin + (two_apart_side > 0 ? 0.3 : 0.1))) continue;
+      if (two_apart_side > 0) {
+        const double w = box / two_apart_side;
+        auto cell = [&](double x) { return static_cast<int>(std::floor((x - box * std::floor(x / box)) / w)); };
+        const double xi[3] = {built.x[i], built.y[i], built.z[i]}, xj[3] = {built.x[j], built.y[j], built.z[j]};
+        int apart = 0;
+        for (int a = 0; a < 3; ++a) {
+          const int dc = std::abs(cell(xi[a]) - cell(xj[a]));
+          apart = std::max(apart, std::min(dc, two_apart_side - dc));
+        }
+        if (apart != 2) continue;
+      }
+      outside.push_back({i, j});
     }
-  ASSERT_GT(outside.size(), 30u);
+  ASSERT_GT(outside.size(), two_apart_side > 0 ? 3u : 30u);
   size_t kept = 0, kept_beyond_half_skin = 0, pulled_in = 0;
   for (uint64_t trial = 0; trial < 60; ++trial) {
     Cloud c = built;
@@ -317,6 +330,17 @@ TEST(VerletList, NoPairWithinTheCutoffIsMissedWhileNoRebuildIsDue) {
   EXPECT_EQ(pulled_in, 0u);  // each of those trials has a pair inside the cutoff that is not listed
   EXPECT_GT(kept, 10u);
   EXPECT_GT(kept_beyond_half_skin, 5u);  // the cases the half-skin rule would have rebuilt for
+}
+
+TEST(VerletList, NoPairWithinTheCutoffIsMissedWhileNoRebuildIsDue) {
+  expect_no_pair_missed_while_no_rebuild_is_due(24.0);  // 17 cells of 1.41 per side: as wide as the list range
+}
+
+// Cells wider than the list range (18 of 1.439 for 1.4): spheres of cells two apart may together move 0.439,
+// more than the skin, before a rebuild is due.
+TEST(VerletList, NoPairOfCellsTwoApartIsMissedWhenCellsAreWiderThanTheListRange) {
+  expect_no_pair_missed_while_no_rebuild_is_due(25.9);
+  expect_no_pair_missed_while_no_rebuild_is_due(25.9, 18);
 }
 
 // The fixed-point bound of force/fixed_point.h needs fewer than kMaxNeighboursPerSphere neighbours per sphere;
