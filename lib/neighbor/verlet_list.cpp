@@ -549,24 +549,26 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
   // far_allowed (needs_rebuild).
   const size_t side = static_cast<size_t>(cells);
   const size_t stride[3] = {side * side, side, 1};
-  std::vector<double> line(side + 2);
-  auto max_filter_3 = [&](std::vector<double>& v) {
+  auto max_filter_3 = [&](std::vector<double>& v) {  // each axis's lines on the pool's threads
     for (int axis = 0; axis < 3; ++axis) {
       const size_t step = stride[axis], outer = stride[(axis + 1) % 3], inner = stride[(axis + 2) % 3];
-      for (size_t a = 0; a < side; ++a)
-        for (size_t b = 0; b < side; ++b) {
-          double* w = v.data() + a * outer + b * inner;
-          for (size_t k = 0; k < side + 2; ++k) line[k] = w[((k + side - 1) % side) * step];  // one cell of wrap each side
-          for (size_t k = 0; k < side; ++k) w[k * step] = std::max(std::max(line[k], line[k + 2]), line[k + 1]);
-        }
+      parallel_ranges(pool, side, [&](size_t a_lo, size_t a_hi) {
+        std::vector<double> line(side + 2);
+        for (size_t a = a_lo; a < a_hi; ++a)
+          for (size_t b = 0; b < side; ++b) {
+            double* w = v.data() + a * outer + b * inner;
+            for (size_t k = 0; k < side + 2; ++k) line[k] = w[((k + side - 1) % side) * step];  // one cell of wrap each side
+            for (size_t k = 0; k < side; ++k) w[k * step] = std::max(std::max(line[k], line[k + 2]), line[k + 1]);
+          }
+      });
     }
   };
   std::vector<double> near1 = first;
   max_filter_3(near1);
   std::vector<double> near2 = near1;
   max_filter_3(near2);
-  for (size_t c = 0; c < ncell; ++c) {
-    if (first[c] + near1[c] < allowed && first[c] + near2[c] < next_allowed) continue;
+  auto cell_may_pair_beyond_list = [&](size_t c) {
+    if (first[c] + near1[c] < allowed && first[c] + near2[c] < next_allowed) return false;
     // The largest around c may be c's own: then the other cells' largest, one by one, by distance.
     double within_one = 0.0, two_apart = 0.0;
     const CellCoords at = cell_coords(c, cells);
@@ -580,10 +582,15 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
           double& m = distance <= 1 ? within_one : two_apart;
           m = std::max(m, first[b]);
         }
-    if (!(first[c] + std::max(second[c], within_one) < allowed)) return true;
-    if (!(first[c] + two_apart < next_allowed)) return true;
-  }
-  return false;
+    return !(first[c] + std::max(second[c], within_one) < allowed) || !(first[c] + two_apart < next_allowed);
+  };
+  // Whether any cell's spheres may now pair beyond the list (a logical or over the threads' ranges).
+  std::atomic<bool> due{false};
+  parallel_ranges(pool, ncell, [&](size_t lo, size_t hi) {
+    for (size_t c = lo; c < hi && !due.load(std::memory_order_relaxed); ++c)
+      if (cell_may_pair_beyond_list(c)) due.store(true);
+  });
+  return due.load();
 }
 
 std::vector<size_t> VerletList::partition(int parts) const {
