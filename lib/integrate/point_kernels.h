@@ -21,7 +21,7 @@ struct Wrap {
 };
 
 // Slot arrays of the spheres [0, n) of a pass; force f[3 j + c] in fixed point (times fixed_to_force).
-// templ[j] picks per_template[] below; templ may be null when every sphere has template 0.
+// templ[j] indexes the per-template arrays of the passes below; templ may be null when every sphere has template 0.
 struct PointArrays {
   double *x, *y, *z, *px, *py, *pz;
   const int64_t* f;

@@ -32,7 +32,7 @@ int exponent_of(const Params& p, int a, int b) {
 }
 
 // Whether x[0 .. n) are all finite: |x| <= DBL_MAX fails for infinities and NaN, and unlike std::isfinite it lets
-// GCC vectorise the loop (this scan runs every step, before the neighbour list reads the positions).
+// GCC vectorise the loop (the per-step scan where no drift has checked the state; see guard_point_state).
 FPK_CLONES
 bool all_finite(const double* __restrict x, size_t n) {
   uint32_t bad = 0;

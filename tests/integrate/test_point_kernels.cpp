@@ -107,21 +107,18 @@ void expect_passes_match_body_loop(int templates, ThreadPool* pool) {
   ref.set_forces(0, true);
   BodyLoads loads_fast, loads_ref;
   KineticCache cache_fast, cache_ref;
+  auto step_of = [&](PointState& st, System& s, BodyLoads& loads, KineticCache& cache, bool by_id, ThreadPool* with) {
+    return advance_points(
+        s, [&] { return st.view(); }, p, loads,
+        [&](const System& sys, BodyLoads& l) {
+          st.set_forces(sys.step, by_id);
+          l.virial = 3.0;
+        },
+        with, &cache);
+  };
   for (int step = 0; step < 20; ++step) {
-    const double p_fast = advance_points(
-        s_fast, [&] { return fast.view(); }, p, loads_fast,
-        [&](const System& s, BodyLoads& l) {
-          fast.set_forces(s.step, false);
-          l.virial = 3.0;
-        },
-        pool, &cache_fast);
-    const double p_ref = advance_points(
-        s_ref, [&] { return ref.view(); }, p, loads_ref,
-        [&](const System& s, BodyLoads& l) {
-          ref.set_forces(s.step, true);
-          l.virial = 3.0;
-        },
-        nullptr, &cache_ref);
+    const double p_fast = step_of(fast, s_fast, loads_fast, cache_fast, false, pool);
+    const double p_ref = step_of(ref, s_ref, loads_ref, cache_ref, true, nullptr);
     ASSERT_TRUE(same_bits(p_fast, p_ref)) << "pressure at step " << step;
     ASSERT_TRUE(same_bits(s_fast.box, s_ref.box)) << "box at step " << step;
     ASSERT_TRUE(same_bits(s_fast.eta, s_ref.eta)) << "eta at step " << step;
