@@ -15,8 +15,9 @@ constexpr size_t kBlock = 128;
 
 constexpr double kMaxFinite = std::numeric_limits<double>::max();  // |x| <= this: x is finite
 
-// The loops, without branches in their bodies (each variant of kick and templates is its own loop). The arrays
-// are parameters: GCC vectorises loops over restrict parameters, not over restrict copies of struct members.
+// The loops, without branches in their bodies (each variant of kick and templates is its own loop). Here the
+// arrays are parameters: over restrict copies of the struct's members GCC 12 did not vectorise this loop (it
+// reported no vector type for the loads), though it does the kinetic sum's below.
 template <bool Kick, bool ManyTemplates>
 inline uint32_t kick_drift_block(double* __restrict x, double* __restrict y, double* __restrict z,
                                  double* __restrict px, double* __restrict py, double* __restrict pz,

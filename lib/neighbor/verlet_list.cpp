@@ -507,11 +507,12 @@ bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* po
   const double allowed = skin_ - max_cut_ * shrink;  // the bound on delta_i + delta_j (verlet_list.h)
   if (2.0 * delta < allowed) return false;
   // Two spheres of cells three or more apart were at least two cells (each >= r_c + skin) apart at the build.
-  const double far_allowed = 2.0 * ref_box_ / std::max(1, grid_.side) - max_cut_ * (1.0 + shrink);
+  const double width = ref_box_ / std::max(1, grid_.side);
+  const double far_allowed = 2.0 * width - max_cut_ * (1.0 + shrink);
   if (!cell_ordered_ || !(2.0 * delta < far_allowed)) return true;
   // Two spheres of cells two apart were at least one cell apart: they may together move a cell's width less the
   // cutoff (more than the skin when the grid's cells are wider than the list range).
-  const double next_allowed = std::max(allowed, ref_box_ / std::max(1, grid_.side) - max_cut_ * (1.0 + shrink));
+  const double next_allowed = std::max(allowed, width - max_cut_ * (1.0 + shrink));
   return needs_rebuild_by_cells(s, box, allowed, grid_.side >= 5 ? next_allowed : allowed, pool);
 }
 
