@@ -1,6 +1,7 @@
 #include "force/pair_forces.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -29,6 +30,49 @@ void PairForces::set_coefficients(std::vector<PairCoeff> coeff) {
   uniform_n_ = coeff_.empty() ? 0 : coeff_[0].n;
   for (const PairCoeff& c : coeff_)
     if (c.n != uniform_n_) uniform_n_ = 0;
+}
+
+void PairForces::fix_shares(std::vector<double> share) {
+  for (double w : share)
+    if (!(w > 0.0) || !std::isfinite(w)) throw Error("pair forces: a thread's share of the pairs must be positive");
+  share_ = std::move(share);
+  shares_fixed_ = true;
+  reach_stamp_ = 0;  // split anew at the next call
+}
+
+void PairForces::balance(const VerletList& list, int nthreads) {
+  const size_t parts = static_cast<size_t>(nthreads);
+  if (share_.size() != parts) {
+    if (shares_fixed_)
+      throw Error("pair forces: " + std::to_string(share_.size()) + " fixed shares for " + std::to_string(nthreads) +
+                  " threads");
+    share_.assign(parts, 1.0 / nthreads);
+  } else if (!shares_fixed_) {
+    // Each thread's new share in proportion to its rate, half-way from the old one (the rates of a few steps
+    // are noisy); no share below a quarter of the even one, whatever a descheduled thread measured.
+    std::vector<double> rate(parts, 0.0);
+    double rate_sum = 0.0;
+    for (size_t t = 0; t < parts; ++t) {
+      const ThreadState& ts = threads_[t];
+      rate[t] = ts.busy_seconds > 0.0 ? static_cast<double>(ts.entries) / ts.busy_seconds : 0.0;
+      rate_sum += rate[t];
+    }
+    bool measured = rate_sum > 0.0;
+    for (double r : rate) measured = measured && r > 0.0;
+    if (measured) {
+      double sum = 0.0;
+      for (size_t t = 0; t < parts; ++t) {
+        share_[t] = std::max(0.5 * share_[t] + 0.5 * rate[t] / rate_sum, 0.25 / nthreads);
+        sum += share_[t];
+      }
+      for (double& w : share_) w /= sum;
+    }
+  }
+  for (ThreadState& ts : threads_) {
+    ts.busy_seconds = 0.0;
+    ts.entries = 0;
+  }
+  bounds_ = list.partition(nthreads, share_.data());
 }
 
 namespace {
@@ -67,7 +111,10 @@ void blocks_reached(const VerletList& list, size_t lo, size_t hi, size_t n, std:
 void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPool& pool, PairOutputs& out) {
   const size_t n = in.coords.count;
   const int nthreads = pool.size();
-  const std::vector<size_t> bounds = list.partition(nthreads);
+  // The threads' reaches change only with the list (or the thread count): found once per build.
+  const bool reach_known = reach_stamp_ == list.build_stamp() && reach_threads_ == nthreads;
+  if (!reach_known) balance(list, nthreads);
+  const std::vector<size_t>& bounds = bounds_;
   const uint32_t* offsets = list.offsets().data();
 
   // Identity ids when the caller keeps spheres unsorted.
@@ -90,10 +137,9 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   // Without friction there is no noise either (lambda^2 = 2 kappa kT): no draws.
   const PairRangeKernel kernel = pair_kernel_for(uniform_n_, random_amplitude_ != 0.0, ntypes_ == 1, offsets_used, compute_energy_);
 
-  // The threads' reaches change only with the list (or the thread count): found once per build.
-  const bool reach_known = reach_stamp_ == list.build_stamp() && reach_threads_ == nthreads;
   out.f.resize(3 * n);  // each thread clears its own share
   pool.run([&](int t) {
+    const auto started = std::chrono::steady_clock::now();
     ThreadState& ts = threads_[t];
     const size_t lo = bounds[t], hi = bounds[t + 1];
     if (!reach_known) {
@@ -120,6 +166,8 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
       piece_args.nbr_base = p.base;
       kernel(piece_args, from, to, ts.k);
     });
+    ts.entries += offsets[hi] - offsets[lo];
+    ts.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   });
   reach_stamp_ = list.build_stamp();
   reach_threads_ = nthreads;

@@ -58,6 +58,11 @@ class PairForces {
   // Throws OverflowError naming the step and the pair when a force leaves the fixed-point range.
   void compute(const PairInputs& in, const VerletList& list, ThreadPool& pool, PairOutputs& out);
 
+  // The threads' shares of the list's pairs, share[t] / sum(share), from the next build on, in place of the
+  // shares tuned from measured pair rates (tests: any split must give the same bits).
+  void fix_shares(std::vector<double> share);
+  const std::vector<size_t>& thread_bounds() const { return bounds_; }  // thread t: spheres [t], [t + 1]
+
  private:
   struct ThreadState {
     // Each thread sums its own spheres' forces into PairOutputs::f directly and the slots outside its share
@@ -70,7 +75,17 @@ class PairForces {
     std::vector<double> min_r2;  // ntypes^2, by ordered type pair
     PairKernelScratch scratch;
     PairKernelState k;
+    double busy_seconds = 0.0;  // in the pair loop since the last build, and the list entries it went through
+    uint64_t entries = 0;
   };
+  // At each build: the threads' shares of the pairs from the rates (entries per second) they reached since the
+  // last, so that they finish together. The thread that writes the spill, or whose spheres' lines the other
+  // core last held, is slower per pair; equal pair counts left the other waiting (32000 spheres, 2 threads:
+  // 45 us per step). Any split gives the same bits (integer sums), so only the speed depends on the timings.
+  void balance(const VerletList& list, int nthreads);
+  std::vector<double> share_;
+  bool shares_fixed_ = false;
+  std::vector<size_t> bounds_;
   // The list build (VerletList::build_stamp()) and thread count that the threads' reaches (and longest lists)
   // were found for.
   uint64_t reach_stamp_ = 0;

@@ -550,24 +550,38 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
   // far_allowed (needs_rebuild).
   const size_t side = static_cast<size_t>(cells);
   const size_t stride[3] = {side * side, side, 1};
-  auto max_filter_3 = [&](std::vector<double>& v) {  // each axis's lines on the pool's threads
-    for (int axis = 0; axis < 3; ++axis) {
-      const size_t step = stride[axis], outer = stride[(axis + 1) % 3], inner = stride[(axis + 2) % 3];
-      parallel_ranges(pool, side, [&](size_t a_lo, size_t a_hi) {
-        std::vector<double> line(side + 2);
-        for (size_t a = a_lo; a < a_hi; ++a)
-          for (size_t b = 0; b < side; ++b) {
-            double* w = v.data() + a * outer + b * inner;
-            for (size_t k = 0; k < side + 2; ++k) line[k] = w[((k + side - 1) % side) * step];  // one cell of wrap each side
-            for (size_t k = 0; k < side; ++k) w[k * step] = std::max(std::max(line[k], line[k + 2]), line[k + 1]);
+  std::vector<double> near1(ncell), near2(ncell), scratch(ncell);
+  // to = the filter of `from` along x, then y, then z (through scratch); each pass whole z rows at a time, the
+  // threads on their own x planes (no cache line is written by two of them). Below 2^16 cells one thread is
+  // faster (32000 spheres, 6859 cells: 15 us for both filters, 22 us on two threads).
+  ThreadPool* filter_pool = ncell >= (size_t{1} << 16) ? pool : nullptr;
+  auto max_filter_3 = [&](const std::vector<double>& from, std::vector<double>& to) {
+    auto along = [&](const double* src, double* dst, size_t axis) {
+      parallel_ranges(filter_pool, side, [&](size_t x_lo, size_t x_hi) {
+        for (size_t x = x_lo; x < x_hi; ++x)
+          for (size_t y = 0; y < side; ++y) {
+            const size_t row = x * stride[0] + y * stride[1];
+            double* out = dst + row;
+            const double* at = src + row;
+            if (axis == 2) {
+              out[0] = std::max(std::max(at[side - 1], at[0]), at[1]);
+              for (size_t z = 1; z + 1 < side; ++z) out[z] = std::max(std::max(at[z - 1], at[z]), at[z + 1]);
+              out[side - 1] = std::max(std::max(at[side - 2], at[side - 1]), at[0]);
+              continue;
+            }
+            const size_t k = axis == 0 ? x : y, up = (k + 1) % side, down = (k + side - 1) % side;
+            const double* lo = at + (down - k) * stride[axis];
+            const double* hi = at + (up - k) * stride[axis];
+            for (size_t z = 0; z < side; ++z) out[z] = std::max(std::max(lo[z], at[z]), hi[z]);
           }
       });
-    }
+    };
+    along(from.data(), to.data(), 0);
+    along(to.data(), scratch.data(), 1);
+    along(scratch.data(), to.data(), 2);
   };
-  std::vector<double> near1 = first;
-  max_filter_3(near1);
-  std::vector<double> near2 = near1;
-  max_filter_3(near2);
+  max_filter_3(first, near1);
+  max_filter_3(near1, near2);
   auto cell_may_pair_beyond_list = [&](size_t c) {
     if (first[c] + near1[c] < allowed && first[c] + near2[c] < next_allowed) return false;
     // The largest around c may be c's own: then the other cells' largest, one by one, by distance.
@@ -594,13 +608,17 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
   return due.load();
 }
 
-std::vector<size_t> VerletList::partition(int parts) const {
+std::vector<size_t> VerletList::partition(int parts, const double* share) const {
   const size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
   std::vector<size_t> bounds(parts + 1, n);
   bounds[0] = 0;
   const size_t total = pair_count();
+  double share_sum = 0.0, share_before = 0.0;
+  for (int p = 0; share && p < parts; ++p) share_sum += share[p];
   for (int p = 1; p < parts; ++p) {  // the first sphere whose pairs start at or past the share's target
-    const size_t target = total * p / parts;
+    share_before += share ? share[p - 1] : 0.0;
+    const size_t target = share ? static_cast<size_t>(static_cast<double>(total) * std::min(1.0, share_before / share_sum))
+                                : total * p / parts;
     bounds[p] = static_cast<size_t>(std::lower_bound(offsets_.begin() + bounds[p - 1], offsets_.begin() + n, target) -
                                     offsets_.begin());
   }

@@ -78,8 +78,9 @@ class VerletList {
   double max_cut() const { return max_cut_; }
   double skin() const { return skin_; }
 
-  // Contiguous ranges of i with about equal pair counts, one per thread.
-  std::vector<size_t> partition(int parts) const;
+  // Contiguous ranges of i, one per thread, with about equal pair counts, or with pair counts in proportion to
+  // share[0 .. parts) where share is given.
+  std::vector<size_t> partition(int parts, const double* share = nullptr) const;
 
  private:
   std::vector<double> list_cut2_;

@@ -1,6 +1,7 @@
 // A fixed set of std::thread workers that run one task per thread and wait for
-// all of them. Work is partitioned by the caller into fixed index ranges, and all
-// shared sums are integers, so the number of threads never changes a result.
+// all of them. Work is partitioned by the caller into index ranges (the pair loop's
+// by the threads' measured speeds), and all shared sums are integers, so neither
+// the number of threads nor the split ever changes a result.
 //
 // A step calls run() several times, each a few tens of microseconds of work at
 // N = 4000: waking a worker through a condition variable costs about as much.

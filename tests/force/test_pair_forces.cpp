@@ -2,6 +2,8 @@
 // rebuilding the threads' buffers; the forces must be those of a PairForces configured afresh with them.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
 #include <vector>
 
 #include "force/pair_forces.h"
@@ -65,6 +67,44 @@ TEST(PairForces, NewCoefficientsGiveTheForcesOfAFreshConfiguration) {
   EXPECT_TRUE(after.energy == expected.energy);
   EXPECT_NE(after.f, before.f);  // the new epsilon is in use, not the old one
   EXPECT_EQ(reused.coeff(1, 1).epsilon, 0.015);
+}
+
+// The pair loop splits the list between its threads by their measured speeds: every split must give the same
+// bits, as every thread count does.
+TEST(PairForces, AnySplitOfThePairsBetweenThreadsGivesTheSameBits) {
+  const Cloud c = cloud(343);
+  const FixedPointScale scale = FixedPointScale::make(1.0, 1.0);
+  auto run = [&](int threads, std::vector<double> share) {
+    ThreadPool pool(threads);
+    PairForces pf;
+    pf.configure(coefficients(1.0), 2, 4.5, 1.0, 0.005, scale, true, threads);
+    if (!share.empty()) pf.fix_shares(share);
+    PairOutputs out = forces(pf, c, pool);
+    return std::make_pair(out, pf.thread_bounds());
+  };
+  const PairOutputs one = run(1, {}).first;
+  const std::vector<size_t> even = run(2, {}).second;
+  for (const std::vector<double>& share : {std::vector<double>{0.15, 0.85}, std::vector<double>{4.0, 1.0},
+                                           std::vector<double>{0.5, 0.1, 0.4}}) {
+    const auto [out, bounds] = run(static_cast<int>(share.size()), share);
+    EXPECT_EQ(out.f, one.f);
+    EXPECT_TRUE(out.virial == one.virial);
+    EXPECT_TRUE(out.energy == one.energy);
+    EXPECT_EQ(out.min_r2, one.min_r2);
+    if (share.size() == 2) {
+      EXPECT_NE(bounds, even);  // the split asked for, not the even one
+    }
+  }
+}
+
+TEST(PairForces, SharesThatAreNotPositiveOrDoNotMatchTheThreadsAreRefused) {
+  PairForces pf;
+  pf.configure(coefficients(1.0), 2, 4.5, 1.0, 0.005, FixedPointScale::make(1.0, 1.0), false, 2);
+  EXPECT_THROW(pf.fix_shares({0.5, 0.0}), Error);
+  EXPECT_THROW(pf.fix_shares({0.5, std::nan("")}), Error);
+  pf.fix_shares({0.2, 0.3, 0.5});
+  ThreadPool pool(2);
+  EXPECT_THROW(forces(pf, cloud(100), pool), Error);
 }
 
 TEST(PairForces, CoefficientsForAnotherNumberOfTypesAreRefused) {
