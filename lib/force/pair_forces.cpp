@@ -214,7 +214,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   // Integer sums: adding the threads' spills into the shared array in any grouping gives the same bits (a
   // spill holds zeros for the slots of its blocks that are the thread's own).
   pool.run([&](int t) {
-    const size_t lo = n * t / nthreads, hi = n * (t + 1) / nthreads;
+    const auto [lo, hi] = pool.range(n, t);
     int64_t* f = out.f.data();
     for (int u = 0; u < nthreads; ++u) {
       const ThreadState& ts = threads_[u];

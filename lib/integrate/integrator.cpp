@@ -82,7 +82,10 @@ double sum_over_ranges(size_t nb, double unit, ThreadPool* pool, const AddRange&
   }
   const int parts = pool->size();
   std::vector<ExactSum> partial(parts, ExactSum(unit));
-  pool->run([&](int t) { add_range(nb * t / parts, nb * (t + 1) / parts, partial[t]); });
+  pool->run([&](int t) {
+    const auto [lo, hi] = pool->range(nb, t);
+    add_range(lo, hi, partial[t]);
+  });
   for (const ExactSum& p : partial) total.add(p);
   return total.value();
 }

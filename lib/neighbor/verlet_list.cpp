@@ -13,6 +13,11 @@
 namespace fpk {
 
 namespace {
+// Thread t's slots in the passes over all spheres (ThreadPool::range), all of them without a pool.
+inline std::pair<size_t, size_t> slots_of_thread(const ThreadPool* pool, size_t n, int t) {
+  return pool ? pool->range(n, t) : std::pair<size_t, size_t>{0, n};
+}
+
 // Wrapped fractional positions of all spheres, on the pool's threads; returns the first slot whose position is
 // not finite, or n.
 size_t wrap_all(const SphereCoords& s, double inv_box, double* fx, double* fy, double* fz, ThreadPool* pool) {
@@ -20,7 +25,7 @@ size_t wrap_all(const SphereCoords& s, double inv_box, double* fx, double* fy, d
   const int parts = pool ? pool->size() : 1;
   std::vector<size_t> first_bad(parts, n);
   auto part = [&](int t) {
-    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
     wrap_fractions(s.x + lo, hi - lo, inv_box, fx + lo);
     wrap_fractions(s.y + lo, hi - lo, inv_box, fy + lo);
     wrap_fractions(s.z + lo, hi - lo, inv_box, fz + lo);
@@ -131,7 +136,7 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
   auto part = [&](int t) {
     constexpr size_t kBlock = 256;
     double fx[kBlock], fy[kBlock], fz[kBlock];
-    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
     for (size_t b = lo; b < hi; b += kBlock) {
       const size_t m = std::min(kBlock, hi - b);
       wrap_fractions(s.x + b, m, inv_box, fx);
@@ -280,7 +285,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   auto build_part = [&](int t) {
     std::vector<uint32_t>& piece = pieces_[t];  // keeps its size
     size_t used = 0;
-    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
     for (size_t i = lo; i < hi; ++i) {
       collect(i, piece, used);
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global below
@@ -310,7 +315,8 @@ void VerletList::join_parts(size_t n, int parts, const SphereCoords& s, bool deg
   if (total >= (size_t{1} << 32))
     throw Error("neighbour list: " + std::to_string(total) + " pairs within r_c + skin exceed 2^32");
   piece_first_.resize(parts + 1);
-  for (int t = 0; t <= parts; ++t) piece_first_[t] = n * t / parts;
+  for (int t = 0; t < parts; ++t) piece_first_[t] = slots_of_thread(pool, n, t).first;  // as build_part's
+  piece_first_[parts] = n;
   auto make_global = [&](int t) {  // the same offsets for any thread count
     if (t == 0) return;
     for (size_t i = piece_first_[t]; i < piece_first_[t + 1]; ++i) offsets_[i + 1] += static_cast<uint32_t>(base[t]);
@@ -395,7 +401,7 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
     size_t used = 0;
     constexpr size_t kRuns = 64;
     SlotRun runs[kRuns];
-    const size_t lo = n * t / parts, hi = n * (t + 1) / parts;
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
     for (size_t i = lo; i < hi; ++i) {
       const int a = s.type[i];
       const int32_t bi = s.body[i];
@@ -499,7 +505,10 @@ bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* po
   } else {
     const int parts = pool->size();
     std::vector<double> part_max(parts, 0.0);
-    pool->run([&](int t) { part_max[t] = range_max(n * t / parts, n * (t + 1) / parts); });
+    pool->run([&](int t) {
+      const auto [lo, hi] = pool->range(n, t);
+      part_max[t] = range_max(lo, hi);
+    });
     for (double m : part_max) max_ds2 = m > max_ds2 ? m : max_ds2;
   }
   const double delta = ref_box_ * std::sqrt(max_ds2);

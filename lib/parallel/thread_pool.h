@@ -14,6 +14,7 @@
 #include <functional>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace fpk {
@@ -31,6 +32,20 @@ class ThreadPool {
   // The task must not throw (record errors and report them after run()).
   void run(const std::function<void(int)>& task);
 
+  // Thread t's part [first, second) of a job over n elements: n t / T .. n (t + 1) / T, or, for a job over as
+  // many elements as the split last given to prefer_split() covers, that split. The pair loop's split (by its
+  // threads' measured speeds) is the simulation's preferred one: every pass over the spheres then gives each
+  // thread the spheres whose forces and list it wrote, and a line that the other core wrote costs several times
+  // one from the thread's own cache (32000 spheres, 2 threads: the drift took 54 and 74 ms over 2000 steps on
+  // the two threads with the even split, while the pair loop's ended 2% of the spheres away from it).
+  std::pair<size_t, size_t> range(size_t n, int t) const {
+    if (preferred_.size() == workers_.size() + 2 && preferred_.back() == n) return {preferred_[t], preferred_[t + 1]};
+    const size_t parts = workers_.size() + 1, k = static_cast<size_t>(t);
+    return {n * k / parts, n * (k + 1) / parts};
+  }
+  // bounds[0] = 0 <= bounds[1] <= ... <= bounds[size()] = n, one range per thread; called between run()s.
+  void prefer_split(const std::vector<size_t>& bounds) { preferred_ = bounds; }
+
  private:
   void worker_loop(int index);
 
@@ -42,20 +57,20 @@ class ThreadPool {
   std::atomic<int> pending_{0};
   std::atomic<int> sleepers_{0};
   std::atomic<bool> stop_{false};
+  std::vector<size_t> preferred_;
 };
 
-// fn(lo, hi) on n * t / T .. n * (t + 1) / T for each of the T threads (all of [0, n) without a pool). The same
-// ranges every call, so a thread keeps touching the same data from phase to phase.
+// fn(lo, hi) on each thread's ThreadPool::range of [0, n) (all of [0, n) without a pool). The same ranges call
+// after call, so a thread keeps touching the same data from phase to phase.
 template <class F>
 void parallel_ranges(ThreadPool* pool, size_t n, const F& fn) {
   if (!pool || pool->size() == 1) {
     fn(size_t{0}, n);
     return;
   }
-  const size_t parts = static_cast<size_t>(pool->size());
   pool->run([&](int t) {
-    const size_t k = static_cast<size_t>(t);
-    fn(n * k / parts, n * (k + 1) / parts);
+    const std::pair<size_t, size_t> r = pool->range(n, t);
+    fn(r.first, r.second);
   });
 }
 

@@ -454,6 +454,7 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
                 v_is_p ? py_.data() : vy_.data(), v_is_p ? pz_.data() : vz_.data(), rigid_offsets_,
                 s.box, s.step, seed};
   forces.compute(in, list_, *pool_, out_);
+  pool_->prefer_split(forces.thread_bounds());  // the passes over the spheres follow the pair loop's threads
   times_.pair += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   loads.virial = static_cast<double>(out_.virial) * scale_.fixed_to_energy;
