@@ -137,7 +137,8 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   // Without friction there is no noise either (lambda^2 = 2 kappa kT): no draws.
   const PairRangeKernel kernel = pair_kernel_for(uniform_n_, random_amplitude_ != 0.0, ntypes_ == 1, offsets_used, compute_energy_);
 
-  out.f.resize(3 * n);  // each thread clears its own share
+  const bool cleared = in.forces_zero && out.f.size() == 3 * n;
+  out.f.resize(3 * n);  // each thread clears its own share, unless the caller did
   pool.run([&](int t) {
     const auto started = std::chrono::steady_clock::now();
     ThreadState& ts = threads_[t];
@@ -147,7 +148,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
       ts.longest = 0;
       for (size_t i = lo; i < hi; ++i) ts.longest = std::max<size_t>(ts.longest, offsets[i + 1] - offsets[i]);
     }
-    std::fill(out.f.begin() + 3 * lo, out.f.begin() + 3 * hi, int64_t{0});
+    if (!cleared) std::fill(out.f.begin() + 3 * lo, out.f.begin() + 3 * hi, int64_t{0});
     const size_t need = 3 * ts.spill_blocks.size() * PairKernelState::kSpillBlock;
     // The reach changes a little at every rebuild: room for an eighth more, so that the buffer is not
     // reallocated (and the allocator's heap fragmented) each time it grows by a block.

@@ -29,6 +29,7 @@ struct PairInputs {
   double box = 0.0;
   uint64_t step = 0;                         // noise counter: the step whose forces these are
   uint64_t seed = 0;
+  bool forces_zero = false;                  // PairOutputs::f already holds 3 n zeros (PointBodies::forces_cleared)
 };
 
 struct PairOutputs {

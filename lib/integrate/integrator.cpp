@@ -193,12 +193,14 @@ void points_kick_drift(System& s, const PointBodies& b, bool with_kick, double k
     std::vector<double> flow_over_mass(inv_mass.size());
     for (size_t k = 0; k < inv_mass.size(); ++k) flow_over_mass[k] = d.flow * inv_mass[k];
     std::atomic<bool> nonfinite{false};
+    const bool clear = with_kick && b.forces_cleared;
     parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
       if (!kick_drift_points(point_arrays(s, b, with_kick, lo, hi), kick, d.grow, d.shrink, flow_over_mass.data(),
-                             d.wrap))
+                             d.wrap, clear))
         nonfinite.store(true);
     });
     if (b.drift_finite) *b.drift_finite = !nonfinite.load();
+    if (b.forces_cleared) *b.forces_cleared = clear;
     s.box = d.box;
     return;
   }

@@ -62,12 +62,16 @@ struct PointBodies {
   const int32_t* templ;
   const uint32_t* id;
   size_t count;
-  const std::vector<int64_t>* fixed_force;
+  std::vector<int64_t>* fixed_force;
   double fixed_to_force;
   const std::vector<Vec3>* saved_force;
   // Where the vectorised drift records that every position and momentum it wrote is finite (set to true only
   // then; null: not recorded). The caller's per-step guard may then skip its own scan of the same arrays.
   bool* drift_finite = nullptr;
+  // Not null: the vectorised opening kick zeroes each fixed-point force as it reads it and records here whether
+  // it did, so that the force evaluation that follows need not clear the array again (PairInputs::forces_zero).
+  // At 10^6 spheres that clearing was a 24 MB pass of its own, 2% of a step.
+  bool* forces_cleared = nullptr;
 
   Vec3 force(size_t j) const {
     if (!saved_force->empty()) return (*saved_force)[id[j]];

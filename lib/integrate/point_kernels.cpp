@@ -18,10 +18,10 @@ constexpr double kMaxFinite = std::numeric_limits<double>::max();  // |x| <= thi
 // The loops, without branches in their bodies (each variant of kick and templates is its own loop). Here the
 // arrays are parameters: over restrict copies of the struct's members GCC 12 did not vectorise this loop (it
 // reported no vector type for the loads), though it does the kinetic sum's below.
-template <bool Kick, bool ManyTemplates>
+template <bool Kick, bool Clear, bool ManyTemplates>
 inline uint32_t kick_drift_block(double* __restrict x, double* __restrict y, double* __restrict z,
                                  double* __restrict px, double* __restrict py, double* __restrict pz,
-                                 const int64_t* __restrict f, const int32_t* __restrict templ, size_t n, double c,
+                                 int64_t* __restrict f, const int32_t* __restrict templ, size_t n, double c,
                                  double kick, double grow, double shrink, const double* __restrict flow_over_mass,
                                  double inside) {
   const double fm0 = flow_over_mass[0];
@@ -32,6 +32,11 @@ inline uint32_t kick_drift_block(double* __restrict x, double* __restrict y, dou
       qx += kick * (static_cast<double>(f[3 * j]) * c);
       qy += kick * (static_cast<double>(f[3 * j + 1]) * c);
       qz += kick * (static_cast<double>(f[3 * j + 2]) * c);
+    }
+    if (Kick && Clear) {
+      f[3 * j] = 0;
+      f[3 * j + 1] = 0;
+      f[3 * j + 2] = 0;
     }
     const double fm = ManyTemplates ? flow_over_mass[templ[j]] : fm0;
     const double rx = grow * x[j] + fm * qx, ry = grow * y[j] + fm * qy, rz = grow * z[j] + fm * qz;
@@ -52,13 +57,13 @@ inline uint32_t kick_drift_block(double* __restrict x, double* __restrict y, dou
   return out;
 }
 
-template <bool Kick, bool ManyTemplates>
+template <bool Kick, bool Clear, bool ManyTemplates>
 inline bool kick_drift_all(const PointArrays& a, double kick, double grow, double shrink, const double* flow_over_mass,
                            const Wrap& wrap) {
   bool finite = true;
   for (size_t lo = 0; lo < a.n; lo += kBlock) {
     const size_t m = lo + kBlock < a.n ? kBlock : a.n - lo;
-    const uint32_t left = kick_drift_block<Kick, ManyTemplates>(
+    const uint32_t left = kick_drift_block<Kick, Clear, ManyTemplates>(
         a.x + lo, a.y + lo, a.z + lo, a.px + lo, a.py + lo, a.pz + lo, Kick ? a.f + 3 * lo : nullptr,
         ManyTemplates ? a.templ + lo : nullptr, m, a.fixed_to_force, kick, grow, shrink, flow_over_mass, wrap.inside);
     if (!left) continue;
@@ -99,11 +104,14 @@ inline ExactLimbs kick_sum_loop(const PointArrays& a, double half, const double*
 
 FPK_CLONES
 bool kick_drift_points(const PointArrays& a, double kick, double grow, double shrink, const double* flow_over_mass,
-                       const Wrap& wrap) {
-  if (a.f && a.templ) return kick_drift_all<true, true>(a, kick, grow, shrink, flow_over_mass, wrap);
-  if (a.f) return kick_drift_all<true, false>(a, kick, grow, shrink, flow_over_mass, wrap);
-  if (a.templ) return kick_drift_all<false, true>(a, kick, grow, shrink, flow_over_mass, wrap);
-  return kick_drift_all<false, false>(a, kick, grow, shrink, flow_over_mass, wrap);
+                       const Wrap& wrap, bool clear_forces) {
+  if (a.f && clear_forces)
+    return a.templ ? kick_drift_all<true, true, true>(a, kick, grow, shrink, flow_over_mass, wrap)
+                   : kick_drift_all<true, true, false>(a, kick, grow, shrink, flow_over_mass, wrap);
+  if (a.f && a.templ) return kick_drift_all<true, false, true>(a, kick, grow, shrink, flow_over_mass, wrap);
+  if (a.f) return kick_drift_all<true, false, false>(a, kick, grow, shrink, flow_over_mass, wrap);
+  if (a.templ) return kick_drift_all<false, false, true>(a, kick, grow, shrink, flow_over_mass, wrap);
+  return kick_drift_all<false, false, false>(a, kick, grow, shrink, flow_over_mass, wrap);
 }
 
 FPK_CLONES

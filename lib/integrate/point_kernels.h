@@ -24,16 +24,16 @@ struct Wrap {
 // templ[j] indexes the per-template arrays of the passes below; templ may be null when every sphere has template 0.
 struct PointArrays {
   double *x, *y, *z, *px, *py, *pz;
-  const int64_t* f;
+  int64_t* f;
   double fixed_to_force;
   const int32_t* templ;
   size_t n;
 };
 
-// P += kick F (no kick when f is null), R <- grow R + flow_over_mass[templ] P, P <- shrink P, R wrapped.
-// Returns whether every R and P it wrote is finite.
+// P += kick F (no kick when f is null), R <- grow R + flow_over_mass[templ] P, P <- shrink P, R wrapped; with
+// clear_forces each F read is then set to zero. Returns whether every R and P it wrote is finite.
 bool kick_drift_points(const PointArrays& a, double kick, double grow, double shrink, const double* flow_over_mass,
-                       const Wrap& wrap);
+                       const Wrap& wrap, bool clear_forces = false);
 
 // P += half F; adds P^2 / mass[templ] to sum (see ExactSum).
 void kick_sum_points(const PointArrays& a, double half, const double* mass, ExactSum& sum);

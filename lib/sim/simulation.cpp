@@ -278,7 +278,7 @@ void Simulation::expand() {
 
 PointBodies Simulation::points() {
   return {x_.data(), y_.data(), z_.data(), px_.data(), py_.data(), pz_.data(), slot_template_.data(),
-          slot_id_.data(), slot_id_.size(), &out_.f, scale_.fixed_to_force, &saved_force_, &drift_finite_};
+          slot_id_.data(), slot_id_.size(), &out_.f, scale_.fixed_to_force, &saved_force_, &drift_finite_, &forces_cleared_};
 }
 
 void Simulation::for_each_body(const std::function<void(const Body&, const Vec3&, const Vec3&)>& fn) const {
@@ -452,7 +452,7 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
   const bool v_is_p = compact_ && velocity_is_momentum_;
   PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), v_is_p ? px_.data() : vx_.data(),
                 v_is_p ? py_.data() : vy_.data(), v_is_p ? pz_.data() : vz_.data(), rigid_offsets_,
-                s.box, s.step, seed};
+                s.box, s.step, seed, compact_ && std::exchange(forces_cleared_, false)};
   forces.compute(in, list_, *pool_, out_);
   pool_->prefer_split(forces.thread_bounds());  // the passes over the spheres follow the pair loop's threads
   times_.pair += seconds_since(t0);
@@ -514,11 +514,11 @@ void Simulation::step() {
   const auto t0 = std::chrono::steady_clock::now();
   const Params& p = step_params(par_, compression_, sys_.step, step_par_);
   const LoadsFunction loads_fn = [this](const System& s, BodyLoads& l) { compute_loads(s, l); };
-  struct ForgetDrift {  // the drift's finding is for this step's force evaluation only, also if it throws
-    bool& finite;
-    ~ForgetDrift() { finite = false; }
-  } forget{drift_finite_};
-  drift_finite_ = false;
+  struct ForgetDrift {  // the drift's findings are for this step's force evaluation only, also if it throws
+    bool &finite, &cleared;
+    ~ForgetDrift() { finite = cleared = false; }
+  } forget{drift_finite_, forces_cleared_};
+  drift_finite_ = forces_cleared_ = false;
   last_pressure_ = compact_ ? advance_points(sys_, [this] { return points(); }, p, loads_, loads_fn, pool_.get(), &kinetic_cache_)
                             : advance(sys_, p, loads_, loads_fn, pool_.get(), &kinetic_cache_);
   if (par_.guards && sys_.step % kGuardEvery == 0 && sys_.step > kGuardSettleSteps) {

@@ -181,6 +181,9 @@ class Simulation {
   // True from a drift within step() that found every position and momentum finite until the guard before the
   // next force evaluation reads it (PointBodies::drift_finite); false at any other time.
   bool drift_finite_ = false;
+  // True from an opening kick within step() that zeroed out_.f as it read it until the force evaluation that
+  // refills it (PointBodies::forces_cleared); false at any other time.
+  bool forces_cleared_ = false;
 
   std::vector<char> used_types_;          // some body has a sphere of this type
   std::vector<long long> template_count_; // bodies per template

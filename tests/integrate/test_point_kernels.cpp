@@ -27,9 +27,10 @@ struct PointState {
   static constexpr double kFixedToForce = 0x1p-32;
 
   bool drift_finite = false;
+  bool clear_forces = false, forces_cleared = false;  // with clear_forces the opening kick may zero `fixed`
   PointBodies view() {
     return {x.data(), y.data(), z.data(), px.data(), py.data(), pz.data(), templ.data(), id.data(), x.size(),
-            &fixed, kFixedToForce, &saved, &drift_finite};
+            &fixed, kFixedToForce, &saved, &drift_finite, clear_forces ? &forces_cleared : nullptr};
   }
   // Forces that depend on the step and the slot; by id as well when `by_id` (the reference).
   void set_forces(uint64_t step, bool by_id) {
@@ -183,6 +184,38 @@ TEST(PointPasses, DriftReportsWhetherEveryValueItWroteIsFinite) {
       EXPECT_FALSE(drift_finite_with(slot, component, nan)) << "slot " << slot << " component " << component;
       EXPECT_FALSE(drift_finite_with(slot, component, inf)) << "slot " << slot << " component " << component;
     }
+}
+
+// Asked to, the opening kick zeroes the fixed-point forces it read (the pair loop then skips its own clearing)
+// and says so; the steps stay the same bits. Not asked, the forces are left as they were.
+TEST(PointPasses, OpeningKickClearsTheForcesItReadOnlyWhenAsked) {
+  const Params p = npt_params();
+  for (bool clear : {false, true}) {
+    ThreadPool pool(2);
+    PointState st = start_state(3), ref = start_state(3);
+    System s = point_system(3), s_ref = point_system(3);
+    st.clear_forces = clear;
+    for (PointState* state : {&st, &ref}) state->set_forces(0, false);
+    BodyLoads loads, loads_ref;
+    for (int step = 0; step < 3; ++step) {
+      const std::vector<int64_t> before = st.fixed;
+      size_t nonzero = 0;
+      advance_points(s, [&] { return st.view(); }, p, loads, [&](const System& sys, BodyLoads&) {
+        EXPECT_EQ(st.forces_cleared, clear);
+        for (int64_t f : st.fixed) nonzero += f != 0;
+        if (!clear) {
+          EXPECT_EQ(st.fixed, before);
+        }
+        st.set_forces(sys.step, false);
+      }, &pool);
+      advance_points(s_ref, [&] { return ref.view(); }, p, loads_ref, [&](const System& sys, BodyLoads&) {
+        ref.set_forces(sys.step, false);
+      });
+      EXPECT_EQ(nonzero, clear ? 0u : st.fixed.size()) << "step " << step;
+      for (size_t j = 0; j < st.x.size(); ++j)
+        ASSERT_TRUE(same_bits(st.x[j], ref.x[j]) && same_bits(st.px[j], ref.px[j])) << "slot " << j << ", step " << step;
+    }
+  }
 }
 
 // Both sums of the same terms, the same bits.
