@@ -36,8 +36,8 @@ class ThreadPool {
   // many elements as the split last given to prefer_split() covers, that split. The pair loop's split (by its
   // threads' measured speeds) is the simulation's preferred one: every pass over the spheres then gives each
   // thread the spheres whose forces and list it wrote, and a line that the other core wrote costs several times
-  // one from the thread's own cache (32000 spheres, 2 threads: the drift took 54 and 74 ms over 2000 steps on
-  // the two threads with the even split, while the pair loop's ended 2% of the spheres away from it).
+  // one from the thread's own cache (32000 spheres, 2 threads: with the two halves of those passes swapped
+  // between the threads, the drift took three times as long on both).
   std::pair<size_t, size_t> range(size_t n, int t) const {
     if (preferred_.size() == workers_.size() + 2 && preferred_.back() == n) return {preferred_[t], preferred_[t + 1]};
     const size_t parts = workers_.size() + 1, k = static_cast<size_t>(t);
