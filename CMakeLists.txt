@@ -49,8 +49,10 @@ target_compile_definitions(fillerpack_core PUBLIC FPK_VERSION_STRING="${PROJECT_
 # The integrator's sphere passes vectorise only when GCC may if-convert their range tests (an ordered comparison
 # may raise an FP exception flag, so under -ftrapping-math it keeps them as branches). -fno-trapping-math changes
 # no value, only whether exception flags may be raised speculatively, and nothing here reads or traps on them.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/integrate/point_kernels.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-trapping-math")
+# The same holds for the list build's distance loops (only run_distances vectorised without it, and only on
+# AVX2 and AVX-512).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/integrate/point_kernels.cpp
+  ${PROJECT_SOURCE_DIR}/lib/neighbor/distance_kernels.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 
 # The pair kernel is also compiled for x86-64-v3 (AVX2) and x86-64-v4 (AVX-512) and picked at run time
 # (lib/force/pair_kernel.h): the same bits, wider vectors. FPK_KERNEL_ISA=generic turns this off.
@@ -60,8 +62,14 @@ if(FPK_KERNEL_ISA STREQUAL "auto" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD
   foreach(level 3 4)
     check_cxx_compiler_flag(-march=x86-64-v${level} FPK_HAVE_MARCH_X86_64_V${level})
     if(FPK_HAVE_MARCH_X86_64_V${level})
+      # AVX2 has no masked operations: GCC if-converts the force loop's range tests (vectorises it) only under
+      # -fno-trapping-math, which changes no value (see point_kernels.cpp above). AVX-512 masks them anyway.
+      set(kernel_options "-march=x86-64-v${level};-mtune=generic")
+      if(level EQUAL 3)
+        list(APPEND kernel_options "-fno-trapping-math")
+      endif()
       set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/force/pair_kernel_x86_v${level}.cpp PROPERTIES
-        COMPILE_OPTIONS "-march=x86-64-v${level};-mtune=generic" COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
+        COMPILE_OPTIONS "${kernel_options}" COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
       set_property(SOURCE ${PROJECT_SOURCE_DIR}/lib/force/pair_kernel.cpp APPEND PROPERTY
         COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
       if(level EQUAL 4)  # the list build's candidate scan (lib/neighbor/distance_kernels.h)

@@ -53,6 +53,7 @@ void PairKernelScratch::prepare(PairKernelState& k, int64_t* forces, size_t long
   take(k.dy, 8);
   take(k.dz, 8);
   take(k.r2, 8);
+  take(k.theta, 8);
   take(k.qx, 8);
   take(k.qy, 8);
   take(k.qz, 8);

@@ -58,10 +58,11 @@ struct PairKernelState {
   size_t batch_capacity = 0, max_count = 0;
   uint32_t *bi = nullptr, *bj = nullptr, *bc = nullptr;
   double *dx = nullptr, *dy = nullptr, *dz = nullptr, *r2 = nullptr;
+  double* theta = nullptr;  // the pairs' noise, where a pass of its own draws it (AVX2)
   int64_t *qx = nullptr, *qy = nullptr, *qz = nullptr, *qw = nullptr, *qe = nullptr;
   uint8_t* bad = nullptr;
-  // bytes per batch entry: 3 uint32_t, 4 double, 5 int64_t, 1 uint8_t
-  static constexpr size_t kBatchBytesPerPair = 3 * 4 + 4 * 8 + 5 * 8 + 1;
+  // bytes per batch entry: 3 uint32_t, 5 double, 5 int64_t, 1 uint8_t
+  static constexpr size_t kBatchBytesPerPair = 3 * 4 + 5 * 8 + 5 * 8 + 1;
 };
 
 // Owns the batch arrays of one thread's kernel state.

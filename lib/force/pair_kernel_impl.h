@@ -40,6 +40,42 @@ inline double pow_runtime(double x, int n) {
   return r;
 }
 
+// AVX2 has no conversions between doubles and 64-bit integers (AVX-512DQ has): where they are missing, the two
+// below are written with 32-bit pieces and bit operations only, so that the force loop still vectorises. Each
+// gives exactly the bits of the static_cast it stands for.
+#if defined(__AVX2__) && !defined(__AVX512DQ__)
+constexpr bool kSplitConversions = true;
+#else
+constexpr bool kSplitConversions = false;
+#endif
+
+// static_cast<int64_t>(x) for |x| < 2^63: t = trunc(x) = hi 2^32 + lo with |hi| < 2^31 and |lo| < 2^32, every
+// step exact in double; an integer y with |y| < 2^51 is the low bits of y + 1.5 2^52 less those of 1.5 2^52.
+inline __attribute__((always_inline)) int64_t trunc_to_int64(double x) {
+  if (!kSplitConversions) return static_cast<int64_t>(x);
+  constexpr double kMagic = 0x1.8p52;
+  const double t = std::trunc(x);
+  const double hi = std::trunc(t * 0x1p-32);
+  const double lo = t - hi * 0x1p32;
+  const uint64_t h = __builtin_bit_cast(uint64_t, hi + kMagic) - __builtin_bit_cast(uint64_t, kMagic);
+  const uint64_t l = __builtin_bit_cast(uint64_t, lo + kMagic) - __builtin_bit_cast(uint64_t, kMagic);
+  return static_cast<int64_t>((h << 32) + l);
+}
+
+// static_cast<double>(j) * 0x1p-53 * sqrt(3) for j = 2 k + 1 - 2^53, k = ((c0 << 32) | c1) >> 11: j = a + b with
+// a = (c0 - 2^31) 2^22 and b = 2 (c1 >> 11) + 1, both exact in double from 32-bit integers, and so is their sum
+// (|j| < 2^53): the same double as converting j.
+inline __attribute__((always_inline)) double uniform_of(uint32_t c0, uint32_t c1) {
+  if (!kSplitConversions) {
+    const uint64_t k = ((static_cast<uint64_t>(c0) << 32) | c1) >> 11;
+    const int64_t j = static_cast<int64_t>(2 * k + 1) - (int64_t{1} << 53);
+    return static_cast<double>(j) * 0x1p-53 * 1.7320508075688772;
+  }
+  const double a = static_cast<double>(static_cast<int32_t>(c0 ^ 0x80000000u)) * 0x1p22;
+  const double b = static_cast<double>(static_cast<int32_t>(2 * (c1 >> 11) + 1));
+  return (a + b) * 0x1p-53 * 1.7320508075688772;
+}
+
 // Philox4x32-10 of (step, lo, hi) under the seed, reduced to a uniform of unit variance: fpk::pair_noise, with
 // the rounds written out so that a loop over pairs vectorises.
 inline __attribute__((always_inline)) void philox_round(uint32_t& c0, uint32_t& c1, uint32_t& c2, uint32_t& c3,
@@ -68,18 +104,15 @@ inline __attribute__((always_inline)) double noise_of(uint64_t seed, uint64_t st
   FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
   FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
 #undef FPK_PHILOX_BUMPED_ROUND
-  const uint64_t k = ((static_cast<uint64_t>(c0) << 32) | c1) >> 11;
-  const int64_t j = static_cast<int64_t>(2 * k + 1) - (int64_t{1} << 53);
-  return static_cast<double>(j) * 0x1p-53 * 1.7320508075688772;
+  return uniform_of(c0, c1);
 }
-
-inline int64_t fixed_of(double x, double scale) { return static_cast<int64_t>(x * scale); }
 
 // The pairs inside their cutoff, collected over several spheres i so that the force pass runs over enough
 // of them to fill vectors (a sphere has only ~6 at the paper's densities, fewer than one AVX-512 vector).
 struct Batch {
   uint32_t *i, *j, *c;
   double *dx, *dy, *dz, *r2;
+  double* theta;                    // the noise of each pair, where batch_noise draws it
   int64_t *qx, *qy, *qz, *qw, *qe;  // fixed-point force components, virial and energy of each pair
   uint8_t* bad;                     // the pair left the fixed-point range (or is NaN)
 };
@@ -97,14 +130,15 @@ struct PairReads {
   double kappa, random_amplitude;
 };
 
-template <int N, bool kNoise>
+// theta: the pair's noise (noise_of), 0 without friction.
+template <int N>
 inline __attribute__((always_inline)) PairEval eval_pair(const PairReads& a, const fpk::PairCoeff& c, uint32_t i,
-                                                         uint32_t j, double dx, double dy, double dz, double r2) {
+                                                         uint32_t j, double dx, double dy, double dz, double r2,
+                                                         double theta) {
   const double r = std::sqrt(r2);
   const double inv_r = 1.0 / r;
   const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
   const double rv = ex * (a.vx[i] - a.vx[j]) + ey * (a.vy[i] - a.vy[j]) + ez * (a.vz[i] - a.vz[j]);
-  const double theta = kNoise ? noise_of(a.seed, a.step, a.id[i], a.id[j]) : 0.0;
   // With N a constant, the selects and unused squarings of pow_runtime fold away.
   const double sr_n = pow_runtime(c.sigma * inv_r, N > 0 ? N : c.n);
   const double fc = (N > 0 ? N : c.n) * c.epsilon * sr_n * inv_r;
@@ -113,6 +147,62 @@ inline __attribute__((always_inline)) PairEval eval_pair(const PairReads& a, con
   const double fr = a.random_amplitude * w_r * theta;
   return {ex, ey, ez, sr_n, fc, fc + fd + fr};
 }
+
+#if defined(__AVX2__) && !defined(__AVX512F__)
+// Without AVX-512, GCC vectorises the noise inside the force loop by packing the 32-bit counter words and
+// unpacking them for every 64-bit product (and spills most of it): slower than scalar code. Here the noise of
+// the batch gets a pass of its own, four pairs at a time with each counter word in a 64-bit lane, so that a
+// product is one vpmuludq (it reads the low 32 bits; the high ones may hold garbage until the end, where the
+// words are masked). noise_of's operations on the same words: the same doubles (uniform_of's sum is exact).
+constexpr bool kNoisePass = true;
+
+inline void batch_noise(const fpk::PairKernelArgs& a, const Batch& b, size_t m) {
+  const uint32_t* id = a.id;
+  uint32_t k0[10], k1[10];
+  k0[0] = static_cast<uint32_t>(a.seed);
+  k1[0] = static_cast<uint32_t>(a.seed >> 32);
+  for (int r = 1; r < 10; ++r) {
+    k0[r] = k0[r - 1] + 0x9E3779B9u;
+    k1[r] = k1[r - 1] + 0xBB67AE85u;
+  }
+  const __m256i step0 = _mm256_set1_epi64x(static_cast<uint32_t>(a.step));
+  const __m256i step1 = _mm256_set1_epi64x(static_cast<uint32_t>(a.step >> 32));
+  const __m256i mul0 = _mm256_set1_epi64x(0xD2511F53), mul1 = _mm256_set1_epi64x(0xCD9E8D57);
+  const __m256i low32 = _mm256_set1_epi64x(0xFFFFFFFF);
+  const __m256i even = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
+  const __m128i sign = _mm_set1_epi32(static_cast<int>(0x80000000u));
+  const size_t m4 = m & ~size_t{3};
+  for (size_t q = 0; q < m4; q += 4) {
+    const __m128i ia = _mm_setr_epi32(static_cast<int>(id[b.i[q]]), static_cast<int>(id[b.i[q + 1]]),
+                                      static_cast<int>(id[b.i[q + 2]]), static_cast<int>(id[b.i[q + 3]]));
+    const __m128i ja = _mm_setr_epi32(static_cast<int>(id[b.j[q]]), static_cast<int>(id[b.j[q + 1]]),
+                                      static_cast<int>(id[b.j[q + 2]]), static_cast<int>(id[b.j[q + 3]]));
+    __m256i c0 = step0, c1 = step1;
+    __m256i c2 = _mm256_cvtepu32_epi64(_mm_min_epu32(ia, ja)), c3 = _mm256_cvtepu32_epi64(_mm_max_epu32(ia, ja));
+    for (int r = 0; r < 10; ++r) {
+      const __m256i p0 = _mm256_mul_epu32(c0, mul0), p1 = _mm256_mul_epu32(c2, mul1);
+      c0 = _mm256_xor_si256(_mm256_xor_si256(_mm256_srli_epi64(p1, 32), c1), _mm256_set1_epi64x(k0[r]));
+      c2 = _mm256_xor_si256(_mm256_xor_si256(_mm256_srli_epi64(p0, 32), c3), _mm256_set1_epi64x(k1[r]));
+      c1 = p1;
+      c3 = p0;
+    }
+    // uniform_of(c0, c1): a = (c0 - 2^31) 2^22, b = 2 (c1 >> 11) + 1, from the words' low 32 bits.
+    const __m256i tail = _mm256_add_epi64(_mm256_slli_epi64(_mm256_srli_epi64(_mm256_and_si256(c1, low32), 11), 1),
+                                          _mm256_set1_epi64x(1));
+    const __m128i hi32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(c0, even));
+    const __m128i lo32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(tail, even));
+    const __m256d av = _mm256_mul_pd(_mm256_cvtepi32_pd(_mm_xor_si128(hi32, sign)), _mm256_set1_pd(0x1p22));
+    const __m256d bv = _mm256_cvtepi32_pd(lo32);
+    const __m256d u = _mm256_mul_pd(_mm256_mul_pd(_mm256_add_pd(av, bv), _mm256_set1_pd(0x1p-53)),
+                                    _mm256_set1_pd(1.7320508075688772));
+    _mm256_storeu_pd(b.theta + q, u);
+  }
+  for (size_t q = m4; q < m; ++q) b.theta[q] = noise_of(a.seed, a.step, id[b.i[q]], id[b.j[q]]);
+}
+#else
+constexpr bool kNoisePass = false;
+inline void batch_noise(const fpk::PairKernelArgs&, const Batch&, size_t) {}
+#endif
 
 struct BatchCounts {
   int heavy = 0, bad = 0;
@@ -134,6 +224,7 @@ BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m)
   const double* __restrict DY = b.dy;
   const double* __restrict DZ = b.dz;
   const double* __restrict R2 = b.r2;
+  const double* __restrict TH = b.theta;
   int64_t* __restrict QX = b.qx;
   int64_t* __restrict QY = b.qy;
   int64_t* __restrict QZ = b.qz;
@@ -149,15 +240,16 @@ BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m)
     const uint32_t i = BI[q], j = BJ[q];
     const fpk::PairCoeff& c = coeff[kOneType ? 0 : BC[q]];
     const double dx = DX[q], dy = DY[q], dz = DZ[q];
-    const PairEval e = eval_pair<N, kNoise>(reads, c, i, j, dx, dy, dz, R2[q]);
+    const double theta = !kNoise ? 0.0 : kNoisePass ? TH[q] : noise_of(reads.seed, reads.step, reads.id[i], reads.id[j]);
+    const PairEval e = eval_pair<N>(reads, c, i, j, dx, dy, dz, R2[q], theta);
     const double ex = e.ex, ey = e.ey, ez = e.ez, fc = e.fc, total = e.total, sr_n = e.sr_n;
     const double fmag = std::fabs(total);
     const bool ok_f = fmag < max_f;  // false for NaN
     heavy += ok_f & (fmag > heavy_f);
     const double s = ok_f ? total * to_fixed : 0.0;
-    QX[q] = static_cast<int64_t>(s * ex);
-    QY[q] = static_cast<int64_t>(s * ey);
-    QZ[q] = static_cast<int64_t>(s * ez);
+    QX[q] = trunc_to_int64(s * ex);
+    QY[q] = trunc_to_int64(s * ey);
+    QZ[q] = trunc_to_int64(s * ez);
     // Molecular virial: the conservative pair force dotted with the separation of the two body
     // centres. The DPD forces average to zero virial, but their instantaneous virial is white noise
     // (variance ~ 1/dt) that would kick the barostat with no matching friction on eta (they act on
@@ -178,12 +270,12 @@ BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m)
       w = fc * (dx * ex + dy * ey + dz * ez);  // the same either way round: products of exact negations
     }
     const bool ok_w = ok_f & (std::fabs(w) < max_e);
-    QW[q] = static_cast<int64_t>((ok_w ? w : 0.0) * e_to_fixed);
+    QW[q] = trunc_to_int64((ok_w ? w : 0.0) * e_to_fixed);
     bool ok = ok_w;
     if (kEnergy) {
       const double phi = c.epsilon * sr_n;
       ok = ok_w & (phi < max_e);
-      QE[q] = static_cast<int64_t>((ok ? phi : 0.0) * e_to_fixed);
+      QE[q] = trunc_to_int64((ok ? phi : 0.0) * e_to_fixed);
     }
     BAD[q] = !ok;
     bad += !ok;
@@ -255,7 +347,8 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const Ba
         const uint32_t i = b.i[q], j = b.j[q];
         const fpk::PairCoeff& c = a.coeff[kOneType ? 0 : b.c[q]];
         const PairReads reads{a.vx, a.vy, a.vz, a.id, a.seed, a.step, a.kappa, a.random_amplitude};
-        const PairEval e = eval_pair<N, kNoise>(reads, c, i, j, b.dx[q], b.dy[q], b.dz[q], b.r2[q]);
+        const double theta = kNoise ? noise_of(a.seed, a.step, a.id[i], a.id[j]) : 0.0;
+        const PairEval e = eval_pair<N>(reads, c, i, j, b.dx[q], b.dy[q], b.dz[q], b.r2[q], theta);
         record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), e.total);
       }
 }
@@ -379,7 +472,7 @@ constexpr size_t kListAhead = 256;
 // N > 0: every pair has exponent N; N = 0: each pair its own. kOneType: a single sphere type, one coefficient.
 template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
 void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::PairKernelState& ts) {
-  const Batch b{ts.bi, ts.bj, ts.bc, ts.dx, ts.dy, ts.dz, ts.r2, ts.qx, ts.qy, ts.qz, ts.qw, ts.qe, ts.bad};
+  const Batch b{ts.bi, ts.bj, ts.bc, ts.dx, ts.dy, ts.dz, ts.r2, ts.theta, ts.qx, ts.qy, ts.qz, ts.qw, ts.qe, ts.bad};
   const size_t flush_at = ts.batch_capacity - ts.max_count;  // room for one more sphere's list
   size_t m = 0;
   for (size_t i = lo; i < hi; ++i) {
@@ -388,6 +481,7 @@ void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::
     const size_t count = a.offsets[i + 1] - a.offsets[i];
     m = separations<kOneType>(a, b, m, static_cast<uint32_t>(i), js, count);
     if (m >= flush_at || i + 1 == hi) {
+      if (kNoise && kNoisePass) batch_noise(a, b, m);
       const BatchCounts counts = batch_forces<N, kNoise, kOneType, kOffsets, kEnergy>(a, b, m);
       if (ts.spill) batch_sums<N, kNoise, kOneType, kEnergy, true>(a, b, m, counts, ts);
       else batch_sums<N, kNoise, kOneType, kEnergy, false>(a, b, m, counts, ts);

@@ -4,6 +4,10 @@
 #include "force/pair_kernel.h"
 
 #if defined(FPK_KERNEL_X86_V3)
+#include <immintrin.h>
+#endif
+
+#if defined(FPK_KERNEL_X86_V3)
 namespace {
 #include "force/pair_kernel_impl.h"
 }  // namespace
