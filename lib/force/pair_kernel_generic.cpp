@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "force/pair_kernel.h"
+#include "math/split_conversions.h"
 
 #if 1
 namespace {

@@ -40,40 +40,16 @@ inline double pow_runtime(double x, int n) {
   return r;
 }
 
-// AVX2 has no conversions between doubles and 64-bit integers (AVX-512DQ has): where they are missing, the two
-// below are written with 32-bit pieces and bit operations only, so that the force loop still vectorises. Each
-// gives exactly the bits of the static_cast it stands for.
+// Where AVX2 lacks the vector double <-> int64 conversions (AVX-512DQ has them), the force loop converts with
+// math/split_conversions.h: the same bits, and the loop vectorises.
 #if defined(__AVX2__) && !defined(__AVX512DQ__)
 constexpr bool kSplitConversions = true;
 #else
 constexpr bool kSplitConversions = false;
 #endif
 
-// static_cast<int64_t>(x) for |x| < 2^63: t = trunc(x) = hi 2^32 + lo with |hi| < 2^31 and |lo| < 2^32, every
-// step exact in double; an integer y with |y| < 2^51 is the low bits of y + 1.5 2^52 less those of 1.5 2^52.
 inline __attribute__((always_inline)) int64_t trunc_to_int64(double x) {
-  if (!kSplitConversions) return static_cast<int64_t>(x);
-  constexpr double kMagic = 0x1.8p52;
-  const double t = std::trunc(x);
-  const double hi = std::trunc(t * 0x1p-32);
-  const double lo = t - hi * 0x1p32;
-  const uint64_t h = __builtin_bit_cast(uint64_t, hi + kMagic) - __builtin_bit_cast(uint64_t, kMagic);
-  const uint64_t l = __builtin_bit_cast(uint64_t, lo + kMagic) - __builtin_bit_cast(uint64_t, kMagic);
-  return static_cast<int64_t>((h << 32) + l);
-}
-
-// static_cast<double>(j) * 0x1p-53 * sqrt(3) for j = 2 k + 1 - 2^53, k = ((c0 << 32) | c1) >> 11: j = a + b with
-// a = (c0 - 2^31) 2^22 and b = 2 (c1 >> 11) + 1, both exact in double from 32-bit integers, and so is their sum
-// (|j| < 2^53): the same double as converting j.
-inline __attribute__((always_inline)) double uniform_of(uint32_t c0, uint32_t c1) {
-  if (!kSplitConversions) {
-    const uint64_t k = ((static_cast<uint64_t>(c0) << 32) | c1) >> 11;
-    const int64_t j = static_cast<int64_t>(2 * k + 1) - (int64_t{1} << 53);
-    return static_cast<double>(j) * 0x1p-53 * 1.7320508075688772;
-  }
-  const double a = static_cast<double>(static_cast<int32_t>(c0 ^ 0x80000000u)) * 0x1p22;
-  const double b = static_cast<double>(static_cast<int32_t>(2 * (c1 >> 11) + 1));
-  return (a + b) * 0x1p-53 * 1.7320508075688772;
+  return kSplitConversions ? fpk::trunc_to_int64_split(x) : static_cast<int64_t>(x);
 }
 
 // Philox4x32-10 of (step, lo, hi) under the seed, reduced to a uniform of unit variance: fpk::pair_noise, with
@@ -104,7 +80,7 @@ inline __attribute__((always_inline)) double noise_of(uint64_t seed, uint64_t st
   FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
   FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
 #undef FPK_PHILOX_BUMPED_ROUND
-  return uniform_of(c0, c1);
+  return fpk::signed_odd_direct(c0, c1) * 0x1p-53 * 1.7320508075688772;
 }
 
 // The pairs inside their cutoff, collected over several spheres i so that the force pass runs over enough
@@ -153,7 +129,8 @@ inline __attribute__((always_inline)) PairEval eval_pair(const PairReads& a, con
 // unpacking them for every 64-bit product (and spills most of it): slower than scalar code. Here the noise of
 // the batch gets a pass of its own, four pairs at a time with each counter word in a 64-bit lane, so that a
 // product is one vpmuludq (it reads the low 32 bits; the high ones may hold garbage until the end, where the
-// words are masked). noise_of's operations on the same words: the same doubles (uniform_of's sum is exact).
+// words are masked). noise_of's operations on the same words, with signed_odd_split for the conversion (exact:
+// math/split_conversions.h): the same doubles.
 constexpr bool kNoisePass = true;
 
 inline void batch_noise(const fpk::PairKernelArgs& a, const Batch& b, size_t m) {
@@ -186,7 +163,7 @@ inline void batch_noise(const fpk::PairKernelArgs& a, const Batch& b, size_t m) 
       c1 = p1;
       c3 = p0;
     }
-    // uniform_of(c0, c1): a = (c0 - 2^31) 2^22, b = 2 (c1 >> 11) + 1, from the words' low 32 bits.
+    // signed_odd_split(c0, c1): a = (c0 - 2^31) 2^22, b = 2 (c1 >> 11) + 1, from the words' low 32 bits.
     const __m256i tail = _mm256_add_epi64(_mm256_slli_epi64(_mm256_srli_epi64(_mm256_and_si256(c1, low32), 11), 1),
                                           _mm256_set1_epi64x(1));
     const __m128i hi32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(c0, even));
@@ -449,6 +426,96 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
     _mm512_storeu_pd(bdz + m, _mm512_maskz_compress_pd(in, dz));
     _mm512_storeu_pd(br2 + m, _mm512_maskz_compress_pd(in, r2));
     m += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(in)));
+  }
+  return m;
+}
+#elif defined(__AVX2__)
+// Lane k of an AVX2 compaction: for the mask of accepted lanes, the accepted lanes' 32-bit words in order, as
+// indices for vpermd (pairs of words for doubles: kCompact64, single words: kCompact32); the rest repeat lane 0.
+struct CompactTables {
+  int32_t w64[16][8], w32[16][8];
+  constexpr CompactTables() : w64(), w32() {
+    for (int mask = 0; mask < 16; ++mask) {
+      int n = 0;
+      for (int lane = 0; lane < 4; ++lane)
+        if (mask >> lane & 1) {
+          w64[mask][2 * n] = 2 * lane;
+          w64[mask][2 * n + 1] = 2 * lane + 1;
+          w32[mask][n] = lane;
+          ++n;
+        }
+    }
+  }
+};
+constexpr CompactTables kCompact{};
+
+// The same with AVX2, four candidates at a time: gathers, the same IEEE operations lane by lane (vroundpd
+// toward -inf is floor), and the accepted lanes moved to the front by vpermd from a table (AVX2 has no
+// compress) and stored as whole vectors; the lanes past the new end are scratch that the next store overwrites.
+template <bool kOneType>
+inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m, uint32_t i, const uint32_t* js,
+                          size_t count) {
+  static_assert(sizeof(fpk::PairCoeff) % sizeof(double) == 0, "the cutoff gather strides by doubles");
+  constexpr int kCoeffStride = sizeof(fpk::PairCoeff) / sizeof(double);
+  const __m256d box = _mm256_set1_pd(a.box), inv_box = _mm256_set1_pd(a.inv_box), half = _mm256_set1_pd(0.5);
+  const __m256d xi = _mm256_set1_pd(a.x[i]), yi = _mm256_set1_pd(a.y[i]), zi = _mm256_set1_pd(a.z[i]);
+  const __m256d cut2_one = _mm256_set1_pd(a.coeff[0].r_cut2);
+  const __m128i vi = _mm_set1_epi32(static_cast<int>(i));
+  const __m128i row = _mm_set1_epi32(a.type[i] * a.ntypes);
+  const double* cut2_base = &a.coeff[0].r_cut2;
+  const double* const x = a.x;
+  const double* const y = a.y;
+  const double* const z = a.z;
+  const int32_t* const type = a.type;
+  uint32_t* const bi = b.i;
+  uint32_t* const bj = b.j;
+  uint32_t* const bc = b.c;
+  double* const bdx = b.dx;
+  double* const bdy = b.dy;
+  double* const bdz = b.dz;
+  double* const br2 = b.r2;
+  auto nearest = [&](__m256d d) {
+    const __m256d t = _mm256_add_pd(_mm256_mul_pd(d, inv_box), half);
+    return _mm256_sub_pd(d, _mm256_mul_pd(box, _mm256_round_pd(t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)));
+  };
+  auto compact64 = [](__m256d v, const __m256i perm) {
+    return _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(v), perm));
+  };
+  auto compact32 = [](__m128i v, const __m256i perm) {
+    return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castsi128_si256(v), perm));
+  };
+  for (size_t k = 0; k < count; k += 4) {
+    const int left = count - k >= 4 ? 4 : static_cast<int>(count - k);
+    const __m128i live = _mm_cmpgt_epi32(_mm_set1_epi32(left), _mm_setr_epi32(0, 1, 2, 3));
+    const __m256d live_d = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(live));
+    const __m128i j = _mm_maskload_epi32(reinterpret_cast<const int*>(js + k), live);
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d dx = nearest(_mm256_sub_pd(xi, _mm256_mask_i32gather_pd(zero, x, j, live_d, 8)));
+    const __m256d dy = nearest(_mm256_sub_pd(yi, _mm256_mask_i32gather_pd(zero, y, j, live_d, 8)));
+    const __m256d dz = nearest(_mm256_sub_pd(zi, _mm256_mask_i32gather_pd(zero, z, j, live_d, 8)));
+    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+    __m256d in;
+    __m128i c = _mm_setzero_si128();
+    if (kOneType) {
+      in = _mm256_and_pd(_mm256_cmp_pd(r2, cut2_one, _CMP_LT_OQ), live_d);
+    } else {
+      const __m128i tj = _mm_mask_i32gather_epi32(_mm_setzero_si128(), type, j, live, 4);
+      c = _mm_add_epi32(row, tj);
+      const __m128i c_index = _mm_mullo_epi32(c, _mm_set1_epi32(kCoeffStride));
+      const __m256d cut2 = _mm256_mask_i32gather_pd(zero, cut2_base, c_index, live_d, 8);
+      in = _mm256_and_pd(_mm256_cmp_pd(r2, cut2, _CMP_LT_OQ), live_d);
+    }
+    const int mask = _mm256_movemask_pd(in);
+    const __m256i p64 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompact.w64[mask]));
+    const __m256i p32 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompact.w32[mask]));
+    if (!kOneType) _mm_storeu_si128(reinterpret_cast<__m128i*>(bc + m), compact32(c, p32));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(bi + m), vi);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(bj + m), compact32(j, p32));
+    _mm256_storeu_pd(bdx + m, compact64(dx, p64));
+    _mm256_storeu_pd(bdy + m, compact64(dy, p64));
+    _mm256_storeu_pd(bdz + m, compact64(dz, p64));
+    _mm256_storeu_pd(br2 + m, compact64(r2, p64));
+    m += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(mask)));
   }
   return m;
 }

@@ -6,6 +6,7 @@
 #endif
 
 #include "force/pair_kernel.h"
+#include "math/split_conversions.h"
 
 #if defined(FPK_KERNEL_X86_V4)
 namespace {
