@@ -14,10 +14,16 @@ cpu_model() {
   echo "${m:-unknown CPU}"
 }
 
-# "AMD EPYC" on 2 cores -> "amd-epyc-2cpu": what the results directory is called.
+# "AMD EPYC" of family 25, model 1 on 2 cores -> "amd-epyc-f25m1-2cpu": what the results directory is called.
+# Virtual machines often show a bare "AMD EPYC" for CPUs of different generations (family 25 is Zen 3 or 4, 26
+# Zen 5), with and without AVX-512, so the family and model numbers are part of the name. The directory
+# amd-epyc-2cpu holds the results of the family-26 machine from before they were.
 machine_label() {
-  local s
+  local s family model
   s=$(cpu_model | tr '[:upper:]' '[:lower:]' | sed -e 's/([^)]*)//g' -e 's/[^a-z0-9]\{1,\}/-/g' -e 's/^-//' -e 's/-$//')
+  family=$(grep -m1 '^cpu family' /proc/cpuinfo 2>/dev/null | sed 's/^[^:]*: *//') || true
+  model=$(grep -m1 '^model[[:space:]]*:' /proc/cpuinfo 2>/dev/null | sed 's/^[^:]*: *//') || true
+  [[ "$family" =~ ^[0-9]+$ && "$model" =~ ^[0-9]+$ ]] && s="${s:-unknown-cpu}-f${family}m${model}"
   echo "${s:-unknown-cpu}-$(nproc)cpu"
 }
 

@@ -11,7 +11,7 @@
 #                    stretch of the machine hits all rows alike); the table keeps each row's fastest round,
 #                    DIR/fillerpack_rounds.csv every round (default 1)
 #   --out DIR        where the results go (default tools/bench/results/MACHINE, MACHINE from the CPU
-#                    model and core count, e.g. amd-epyc-2cpu)
+#                    model, family, model number and core count, e.g. amd-epyc-f25m1-2cpu)
 #   --build DIR      the build directory (default $FPK_BUILD, else build/ under the repository root)
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/bench_common.sh"
