@@ -72,12 +72,11 @@ if(FPK_KERNEL_ISA STREQUAL "auto" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD
         COMPILE_OPTIONS "${kernel_options}" COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
       set_property(SOURCE ${PROJECT_SOURCE_DIR}/lib/force/pair_kernel.cpp APPEND PROPERTY
         COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
-      if(level EQUAL 4)  # the list build's candidate scan (lib/neighbor/distance_kernels.h)
-        set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/neighbor/scan_run_x86_v4.cpp PROPERTIES
-          COMPILE_OPTIONS "-march=x86-64-v4;-mtune=generic" COMPILE_DEFINITIONS FPK_KERNEL_X86_V4)
-        set_property(SOURCE ${PROJECT_SOURCE_DIR}/lib/neighbor/distance_kernels.cpp APPEND PROPERTY
-          COMPILE_DEFINITIONS FPK_KERNEL_X86_V4)
-      endif()
+      # the list build's candidate scan (lib/neighbor/distance_kernels.h)
+      set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/neighbor/scan_run_x86_v${level}.cpp PROPERTIES
+        COMPILE_OPTIONS "-march=x86-64-v${level};-mtune=generic" COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
+      set_property(SOURCE ${PROJECT_SOURCE_DIR}/lib/neighbor/distance_kernels.cpp APPEND PROPERTY
+        COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
     endif()
   endforeach()
 endif()

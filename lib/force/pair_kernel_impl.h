@@ -217,7 +217,9 @@ BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m)
     const uint32_t i = BI[q], j = BJ[q];
     const fpk::PairCoeff& c = coeff[kOneType ? 0 : BC[q]];
     const double dx = DX[q], dy = DY[q], dz = DZ[q];
-    const double theta = !kNoise ? 0.0 : kNoisePass ? TH[q] : noise_of(reads.seed, reads.step, reads.id[i], reads.id[j]);
+    const double theta = !kNoise     ? 0.0
+                         : kNoisePass ? TH[q]
+                                      : noise_of(reads.seed, reads.step, reads.id[i], reads.id[j]);
     const PairEval e = eval_pair<N>(reads, c, i, j, dx, dy, dz, R2[q], theta);
     const double ex = e.ex, ey = e.ey, ez = e.ez, fc = e.fc, total = e.total, sr_n = e.sr_n;
     const double fmag = std::fabs(total);
@@ -366,6 +368,19 @@ inline size_t separations_scalar(const fpk::PairKernelArgs& a, const Batch& b, s
   return m;
 }
 
+#if defined(__AVX2__)
+// The arrays a vector separation pass reads and writes, copied out of a and b into a local: the vector stores
+// may alias anything (may_alias types), so fields read through a reference would be reloaded after every store.
+struct SeparationArrays {
+  const double *x, *y, *z;
+  const int32_t* type;
+  uint32_t *bi, *bj, *bc;
+  double *dx, *dy, *dz, *r2;
+  SeparationArrays(const fpk::PairKernelArgs& a, const Batch& b)
+      : x(a.x), y(a.y), z(a.z), type(a.type), bi(b.i), bj(b.j), bc(b.c), dx(b.dx), dy(b.dy), dz(b.dz), r2(b.r2) {}
+};
+#endif
+
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 // The same with AVX-512, eight candidates at a time: one gather per coordinate, the same IEEE operations lane
 // by lane (floor is a rounding toward -inf, exact; the maskz form only because GCC 12 warns on the plain one
@@ -383,19 +398,7 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
   const __m256i vi = _mm256_set1_epi32(static_cast<int>(i));
   const __m256i row = _mm256_set1_epi32(a.type[i] * a.ntypes);
   const double* cut2_base = &a.coeff[0].r_cut2;
-  // Locals, not b.* and a.*: the vector stores below may alias anything (may_alias types), so fields read
-  // through a reference would be reloaded after every store.
-  const double* const x = a.x;
-  const double* const y = a.y;
-  const double* const z = a.z;
-  const int32_t* const type = a.type;
-  uint32_t* const bi = b.i;
-  uint32_t* const bj = b.j;
-  uint32_t* const bc = b.c;
-  double* const bdx = b.dx;
-  double* const bdy = b.dy;
-  double* const bdz = b.dz;
-  double* const br2 = b.r2;
+  const SeparationArrays p(a, b);
   auto nearest = [&](__m512d d) {
     const __m512d t = _mm512_add_pd(_mm512_mul_pd(d, inv_box), half);
     return _mm512_sub_pd(d, _mm512_mul_pd(box, _mm512_maskz_roundscale_pd(static_cast<__mmask8>(0xFF), t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)));
@@ -404,54 +407,35 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
     const __mmask8 live = count - k >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << (count - k)) - 1u);
     const __m256i j = _mm256_maskz_loadu_epi32(live, js + k);
     const __m512d zero = _mm512_setzero_pd();
-    const __m512d dx = nearest(_mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, live, j, x, 8)));
-    const __m512d dy = nearest(_mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, live, j, y, 8)));
-    const __m512d dz = nearest(_mm512_sub_pd(zi, _mm512_mask_i32gather_pd(zero, live, j, z, 8)));
+    const __m512d dx = nearest(_mm512_sub_pd(xi, _mm512_mask_i32gather_pd(zero, live, j, p.x, 8)));
+    const __m512d dy = nearest(_mm512_sub_pd(yi, _mm512_mask_i32gather_pd(zero, live, j, p.y, 8)));
+    const __m512d dz = nearest(_mm512_sub_pd(zi, _mm512_mask_i32gather_pd(zero, live, j, p.z, 8)));
     const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
     __mmask8 in;
     if (kOneType) {
       in = _mm512_mask_cmp_pd_mask(live, r2, cut2_one, _CMP_LT_OQ);
     } else {
-      const __m256i tj = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), live, j, type, 4);
+      const __m256i tj = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), live, j, p.type, 4);
       const __m256i c = _mm256_add_epi32(row, tj);
       const __m256i c_index = _mm256_mullo_epi32(c, _mm256_set1_epi32(kCoeffStride));
       const __m512d cut2 = _mm512_mask_i32gather_pd(zero, live, c_index, cut2_base, 8);
       in = _mm512_mask_cmp_pd_mask(live, r2, cut2, _CMP_LT_OQ);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(bc + m), _mm256_maskz_compress_epi32(in, c));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(p.bc + m), _mm256_maskz_compress_epi32(in, c));
     }
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bi + m), vi);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bj + m), _mm256_maskz_compress_epi32(in, j));
-    _mm512_storeu_pd(bdx + m, _mm512_maskz_compress_pd(in, dx));
-    _mm512_storeu_pd(bdy + m, _mm512_maskz_compress_pd(in, dy));
-    _mm512_storeu_pd(bdz + m, _mm512_maskz_compress_pd(in, dz));
-    _mm512_storeu_pd(br2 + m, _mm512_maskz_compress_pd(in, r2));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p.bi + m), vi);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p.bj + m), _mm256_maskz_compress_epi32(in, j));
+    _mm512_storeu_pd(p.dx + m, _mm512_maskz_compress_pd(in, dx));
+    _mm512_storeu_pd(p.dy + m, _mm512_maskz_compress_pd(in, dy));
+    _mm512_storeu_pd(p.dz + m, _mm512_maskz_compress_pd(in, dz));
+    _mm512_storeu_pd(p.r2 + m, _mm512_maskz_compress_pd(in, r2));
     m += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(in)));
   }
   return m;
 }
 #elif defined(__AVX2__)
-// Lane k of an AVX2 compaction: for the mask of accepted lanes, the accepted lanes' 32-bit words in order, as
-// indices for vpermd (pairs of words for doubles: kCompact64, single words: kCompact32); the rest repeat lane 0.
-struct CompactTables {
-  int32_t w64[16][8], w32[16][8];
-  constexpr CompactTables() : w64(), w32() {
-    for (int mask = 0; mask < 16; ++mask) {
-      int n = 0;
-      for (int lane = 0; lane < 4; ++lane)
-        if (mask >> lane & 1) {
-          w64[mask][2 * n] = 2 * lane;
-          w64[mask][2 * n + 1] = 2 * lane + 1;
-          w32[mask][n] = lane;
-          ++n;
-        }
-    }
-  }
-};
-constexpr CompactTables kCompact{};
-
 // The same with AVX2, four candidates at a time: gathers, the same IEEE operations lane by lane (vroundpd
-// toward -inf is floor), and the accepted lanes moved to the front by vpermd from a table (AVX2 has no
-// compress) and stored as whole vectors; the lanes past the new end are scratch that the next store overwrites.
+// toward -inf is floor), and the accepted lanes moved to the front by vpermd (math/compact_table.h) and
+// stored as whole vectors; the lanes past the new end are scratch that the next store overwrites.
 template <bool kOneType>
 inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m, uint32_t i, const uint32_t* js,
                           size_t count) {
@@ -463,17 +447,7 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
   const __m128i vi = _mm_set1_epi32(static_cast<int>(i));
   const __m128i row = _mm_set1_epi32(a.type[i] * a.ntypes);
   const double* cut2_base = &a.coeff[0].r_cut2;
-  const double* const x = a.x;
-  const double* const y = a.y;
-  const double* const z = a.z;
-  const int32_t* const type = a.type;
-  uint32_t* const bi = b.i;
-  uint32_t* const bj = b.j;
-  uint32_t* const bc = b.c;
-  double* const bdx = b.dx;
-  double* const bdy = b.dy;
-  double* const bdz = b.dz;
-  double* const br2 = b.r2;
+  const SeparationArrays p(a, b);
   auto nearest = [&](__m256d d) {
     const __m256d t = _mm256_add_pd(_mm256_mul_pd(d, inv_box), half);
     return _mm256_sub_pd(d, _mm256_mul_pd(box, _mm256_round_pd(t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)));
@@ -490,31 +464,32 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
     const __m256d live_d = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(live));
     const __m128i j = _mm_maskload_epi32(reinterpret_cast<const int*>(js + k), live);
     const __m256d zero = _mm256_setzero_pd();
-    const __m256d dx = nearest(_mm256_sub_pd(xi, _mm256_mask_i32gather_pd(zero, x, j, live_d, 8)));
-    const __m256d dy = nearest(_mm256_sub_pd(yi, _mm256_mask_i32gather_pd(zero, y, j, live_d, 8)));
-    const __m256d dz = nearest(_mm256_sub_pd(zi, _mm256_mask_i32gather_pd(zero, z, j, live_d, 8)));
-    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+    const __m256d dx = nearest(_mm256_sub_pd(xi, _mm256_mask_i32gather_pd(zero, p.x, j, live_d, 8)));
+    const __m256d dy = nearest(_mm256_sub_pd(yi, _mm256_mask_i32gather_pd(zero, p.y, j, live_d, 8)));
+    const __m256d dz = nearest(_mm256_sub_pd(zi, _mm256_mask_i32gather_pd(zero, p.z, j, live_d, 8)));
+    const __m256d r2 =
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
     __m256d in;
     __m128i c = _mm_setzero_si128();
     if (kOneType) {
       in = _mm256_and_pd(_mm256_cmp_pd(r2, cut2_one, _CMP_LT_OQ), live_d);
     } else {
-      const __m128i tj = _mm_mask_i32gather_epi32(_mm_setzero_si128(), type, j, live, 4);
+      const __m128i tj = _mm_mask_i32gather_epi32(_mm_setzero_si128(), p.type, j, live, 4);
       c = _mm_add_epi32(row, tj);
       const __m128i c_index = _mm_mullo_epi32(c, _mm_set1_epi32(kCoeffStride));
       const __m256d cut2 = _mm256_mask_i32gather_pd(zero, cut2_base, c_index, live_d, 8);
       in = _mm256_and_pd(_mm256_cmp_pd(r2, cut2, _CMP_LT_OQ), live_d);
     }
     const int mask = _mm256_movemask_pd(in);
-    const __m256i p64 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompact.w64[mask]));
-    const __m256i p32 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kCompact.w32[mask]));
-    if (!kOneType) _mm_storeu_si128(reinterpret_cast<__m128i*>(bc + m), compact32(c, p32));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(bi + m), vi);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(bj + m), compact32(j, p32));
-    _mm256_storeu_pd(bdx + m, compact64(dx, p64));
-    _mm256_storeu_pd(bdy + m, compact64(dy, p64));
-    _mm256_storeu_pd(bdz + m, compact64(dz, p64));
-    _mm256_storeu_pd(br2 + m, compact64(r2, p64));
+    const __m256i p64 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(fpk::kCompact4.w64[mask]));
+    const __m256i p32 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(fpk::kCompact4.w32[mask]));
+    if (!kOneType) _mm_storeu_si128(reinterpret_cast<__m128i*>(p.bc + m), compact32(c, p32));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p.bi + m), vi);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p.bj + m), compact32(j, p32));
+    _mm256_storeu_pd(p.dx + m, compact64(dx, p64));
+    _mm256_storeu_pd(p.dy + m, compact64(dy, p64));
+    _mm256_storeu_pd(p.dz + m, compact64(dz, p64));
+    _mm256_storeu_pd(p.r2 + m, compact64(r2, p64));
     m += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(mask)));
   }
   return m;

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "force/pair_kernel.h"
+#include "math/compact_table.h"
 #include "math/split_conversions.h"
 
 #if defined(FPK_KERNEL_X86_V3)

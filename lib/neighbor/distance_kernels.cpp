@@ -10,6 +10,9 @@ namespace fpk {
 #if defined(FPK_KERNEL_X86_V4)
 size_t scan_runs_x86_v4(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out);  // scan_run_x86_v4.cpp
 #endif
+#if defined(FPK_KERNEL_X86_V3)
+size_t scan_runs_x86_v3(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out);  // scan_run_x86_v3.cpp
+#endif
 
 namespace {
 // d - round(d) for |d| < 1.5 by selects: vectorises without a rounding instruction.
@@ -94,6 +97,9 @@ using ScanRunsFn = size_t (*)(const RunScan&, const SlotRun*, size_t, uint32_t*)
 ScanRunsFn pick_scan_runs() {
 #if defined(FPK_KERNEL_X86_V4)
   if (__builtin_cpu_supports("x86-64-v4")) return scan_runs_x86_v4;
+#endif
+#if defined(FPK_KERNEL_X86_V3)
+  if (__builtin_cpu_supports("x86-64-v3")) return scan_runs_x86_v3;
 #endif
   return scan_runs_generic;
 }

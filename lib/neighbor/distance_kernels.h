@@ -40,8 +40,8 @@ double max_fraction_displacement2(const double* x, const double* y, const double
 // Runs of candidate slots [lo, hi) for sphere i in a list build: the candidates of other bodies
 // (body[k] != body_i) within their list range (r2 < cut2[type[k]], or cut2[0] when type is null), with r2 as
 // run_distances gives it, are appended to out, run after run; returns how many. out must have room for all
-// the runs' slots + 8 entries (the x86-64-v4 version, picked at run time where the CPU has AVX-512, stores whole
-// vectors). One call per sphere for all its runs: the set-up and the dispatch are paid once.
+// the runs' slots + 8 entries (the x86-64-v4 and v3 versions, picked at run time where the CPU has AVX-512 or
+// AVX2, store whole vectors). One call per sphere for all its runs: the set-up and the dispatch are paid once.
 struct RunScan {
   const double *fx, *fy, *fz;  // wrapped fractional positions of all slots
   const int32_t* body;

@@ -104,7 +104,7 @@ TEST(VerletList, CellListFindsExactlyTheBruteForcePairs) {
 }
 
 // The simulation keeps its slots in cell order, so the build scans contiguous runs of slots (scan_run, with
-// AVX-512 where the CPU has it): one and two sphere types, against brute force.
+// AVX-512 or AVX2 where the CPU has it): one and two sphere types, against brute force.
 TEST(VerletList, CellOrderedRunsFindExactlyTheBruteForcePairs) {
   for (int ntypes : {1, 2}) {
     const std::vector<double> cut = ntypes == 1 ? std::vector<double>{1.5} : std::vector<double>{1.0, 1.5, 1.5, 1.3};
