@@ -2,7 +2,9 @@
 #include <cmath>
 
 #include "force/pair_kernel.h"
+#include "math/compact_table.h"
 #include "math/split_conversions.h"
+#include "rng/philox.h"  // its constants only: the rounds are written out below
 
 #if 1
 namespace {

@@ -13,8 +13,9 @@
 // The arithmetic of a pair is exactly that of pair_terms() (pair_law.h) and
 // pair_noise() (rng/philox.h) and the sums are integers, so the passes change no
 // bit of the result; tests/force/test_pair_kernel.cpp checks that.
-// The includer includes <cmath>, force/pair_kernel.h and (for AVX-512) <immintrin.h> before the anonymous
-// namespace.
+// The includer includes <cmath>, force/pair_kernel.h, math/compact_table.h, math/split_conversions.h,
+// rng/philox.h (for its constants: no function of it may be called here, it would be compiled for this file's
+// instruction set with external linkage) and (for AVX2 and AVX-512) <immintrin.h> before the anonymous namespace.
 
 inline void record_bad_pair(fpk::PairKernelState& ts, uint32_t a, uint32_t b, double r, double f) {
   const uint32_t i = a < b ? a : b, j = a < b ? b : a;
@@ -56,8 +57,8 @@ inline __attribute__((always_inline)) int64_t trunc_to_int64(double x) {
 // the rounds written out so that a loop over pairs vectorises.
 inline __attribute__((always_inline)) void philox_round(uint32_t& c0, uint32_t& c1, uint32_t& c2, uint32_t& c3,
                                                         uint32_t k0, uint32_t k1) {
-  const uint64_t p0 = static_cast<uint64_t>(0xD2511F53u) * c0;
-  const uint64_t p1 = static_cast<uint64_t>(0xCD9E8D57u) * c2;
+  const uint64_t p0 = static_cast<uint64_t>(fpk::philox_detail::kM0) * c0;
+  const uint64_t p1 = static_cast<uint64_t>(fpk::philox_detail::kM1) * c2;
   const uint32_t n0 = static_cast<uint32_t>(p1 >> 32) ^ c1 ^ k0, n1 = static_cast<uint32_t>(p1);
   const uint32_t n2 = static_cast<uint32_t>(p0 >> 32) ^ c3 ^ k1, n3 = static_cast<uint32_t>(p0);
   c0 = n0;
@@ -72,8 +73,8 @@ inline __attribute__((always_inline)) double noise_of(uint64_t seed, uint64_t st
   uint32_t k0 = static_cast<uint32_t>(seed), k1 = static_cast<uint32_t>(seed >> 32);
   // Ten rounds, the key bumped between them, written out: a loop here would stop the vectoriser.
 #define FPK_PHILOX_BUMPED_ROUND \
-  k0 += 0x9E3779B9u;            \
-  k1 += 0xBB67AE85u;            \
+  k0 += fpk::philox_detail::kW0; \
+  k1 += fpk::philox_detail::kW1; \
   philox_round(c0, c1, c2, c3, k0, k1);
   philox_round(c0, c1, c2, c3, k0, k1);
   FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
@@ -139,12 +140,13 @@ inline void batch_noise(const fpk::PairKernelArgs& a, const Batch& b, size_t m) 
   k0[0] = static_cast<uint32_t>(a.seed);
   k1[0] = static_cast<uint32_t>(a.seed >> 32);
   for (int r = 1; r < 10; ++r) {
-    k0[r] = k0[r - 1] + 0x9E3779B9u;
-    k1[r] = k1[r - 1] + 0xBB67AE85u;
+    k0[r] = k0[r - 1] + fpk::philox_detail::kW0;
+    k1[r] = k1[r - 1] + fpk::philox_detail::kW1;
   }
   const __m256i step0 = _mm256_set1_epi64x(static_cast<uint32_t>(a.step));
   const __m256i step1 = _mm256_set1_epi64x(static_cast<uint32_t>(a.step >> 32));
-  const __m256i mul0 = _mm256_set1_epi64x(0xD2511F53), mul1 = _mm256_set1_epi64x(0xCD9E8D57);
+  const __m256i mul0 = _mm256_set1_epi64x(fpk::philox_detail::kM0);
+  const __m256i mul1 = _mm256_set1_epi64x(fpk::philox_detail::kM1);
   const __m256i low32 = _mm256_set1_epi64x(0xFFFFFFFF);
   const __m256i even = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
   const __m128i sign = _mm_set1_epi32(static_cast<int>(0x80000000u));

@@ -6,7 +6,9 @@
 #endif
 
 #include "force/pair_kernel.h"
+#include "math/compact_table.h"
 #include "math/split_conversions.h"
+#include "rng/philox.h"  // its constants only: the rounds are written out below
 
 #if defined(FPK_KERNEL_X86_V4)
 namespace {
