@@ -435,20 +435,21 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
   return m;
 }
 #elif defined(__AVX2__)
-// The same with AVX2, four candidates at a time: gathers, the same IEEE operations lane by lane (vroundpd
-// toward -inf is floor), and the accepted lanes moved to the front by vpermd (math/compact_table.h) and
-// stored as whole vectors; the lanes past the new end are scratch that the next store overwrites.
+// The same with AVX2, four candidates at a time: the same IEEE operations lane by lane (vroundpd toward -inf
+// is floor), and the accepted lanes moved to the front by vpermd (math/compact_table.h) and stored as whole
+// vectors; the lanes past the new end are scratch that the next store overwrites. The neighbours' coordinates
+// come by scalar loads, not vgatherdpd: on Zen 3 (family 25) the three gathers made the pair loop 7% slower
+// (alternating runs of spheres4000: pair / neighbour time 4.04 with gathers, 3.75 without), and gathers are
+// slow under the Gather Data Sampling mitigation on Intel's AVX2 cores too.
 template <bool kOneType>
 inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m, uint32_t i, const uint32_t* js,
                           size_t count) {
-  static_assert(sizeof(fpk::PairCoeff) % sizeof(double) == 0, "the cutoff gather strides by doubles");
-  constexpr int kCoeffStride = sizeof(fpk::PairCoeff) / sizeof(double);
   const __m256d box = _mm256_set1_pd(a.box), inv_box = _mm256_set1_pd(a.inv_box), half = _mm256_set1_pd(0.5);
   const __m256d xi = _mm256_set1_pd(a.x[i]), yi = _mm256_set1_pd(a.y[i]), zi = _mm256_set1_pd(a.z[i]);
   const __m256d cut2_one = _mm256_set1_pd(a.coeff[0].r_cut2);
   const __m128i vi = _mm_set1_epi32(static_cast<int>(i));
-  const __m128i row = _mm_set1_epi32(a.type[i] * a.ntypes);
-  const double* cut2_base = &a.coeff[0].r_cut2;
+  const int row = a.type[i] * a.ntypes;
+  const fpk::PairCoeff* coeff = a.coeff;
   const SeparationArrays p(a, b);
   auto nearest = [&](__m256d d) {
     const __m256d t = _mm256_add_pd(_mm256_mul_pd(d, inv_box), half);
@@ -465,10 +466,13 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
     const __m128i live = _mm_cmpgt_epi32(_mm_set1_epi32(left), _mm_setr_epi32(0, 1, 2, 3));
     const __m256d live_d = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(live));
     const __m128i j = _mm_maskload_epi32(reinterpret_cast<const int*>(js + k), live);
-    const __m256d zero = _mm256_setzero_pd();
-    const __m256d dx = nearest(_mm256_sub_pd(xi, _mm256_mask_i32gather_pd(zero, p.x, j, live_d, 8)));
-    const __m256d dy = nearest(_mm256_sub_pd(yi, _mm256_mask_i32gather_pd(zero, p.y, j, live_d, 8)));
-    const __m256d dz = nearest(_mm256_sub_pd(zi, _mm256_mask_i32gather_pd(zero, p.z, j, live_d, 8)));
+    // Dead lanes hold j = 0 (the masked load): a valid slot, whose lanes the mask drops.
+    const uint32_t j0 = static_cast<uint32_t>(_mm_cvtsi128_si32(j)), j1 = static_cast<uint32_t>(_mm_extract_epi32(j, 1)),
+                   j2 = static_cast<uint32_t>(_mm_extract_epi32(j, 2)), j3 = static_cast<uint32_t>(_mm_extract_epi32(j, 3));
+    auto load4 = [&](const double* v) { return _mm256_setr_pd(v[j0], v[j1], v[j2], v[j3]); };
+    const __m256d dx = nearest(_mm256_sub_pd(xi, load4(p.x)));
+    const __m256d dy = nearest(_mm256_sub_pd(yi, load4(p.y)));
+    const __m256d dz = nearest(_mm256_sub_pd(zi, load4(p.z)));
     const __m256d r2 =
         _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
     __m256d in;
@@ -476,10 +480,9 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
     if (kOneType) {
       in = _mm256_and_pd(_mm256_cmp_pd(r2, cut2_one, _CMP_LT_OQ), live_d);
     } else {
-      const __m128i tj = _mm_mask_i32gather_epi32(_mm_setzero_si128(), p.type, j, live, 4);
-      c = _mm_add_epi32(row, tj);
-      const __m128i c_index = _mm_mullo_epi32(c, _mm_set1_epi32(kCoeffStride));
-      const __m256d cut2 = _mm256_mask_i32gather_pd(zero, cut2_base, c_index, live_d, 8);
+      const int c0 = row + p.type[j0], c1 = row + p.type[j1], c2 = row + p.type[j2], c3 = row + p.type[j3];
+      c = _mm_setr_epi32(c0, c1, c2, c3);
+      const __m256d cut2 = _mm256_setr_pd(coeff[c0].r_cut2, coeff[c1].r_cut2, coeff[c2].r_cut2, coeff[c3].r_cut2);
       in = _mm256_and_pd(_mm256_cmp_pd(r2, cut2, _CMP_LT_OQ), live_d);
     }
     const int mask = _mm256_movemask_pd(in);
