@@ -15,8 +15,11 @@ PairRangeKernel pair_kernel_x86_v4(int uniform_n, bool noise, bool one_type, boo
 
 namespace {
 
-// Pairs per batch of the kernel: enough for many full vectors, few enough to stay in L1 (~85 B per pair).
-constexpr size_t kPairBatch = 256;
+// Pairs per batch of the kernel: enough for many full vectors, and for the passes' fixed costs per batch to
+// matter little. On the Zen 3 (family 25) machine, spheres4000 one thread, six alternating runs each: pair /
+// neighbour time 3.53 at 256 pairs, 3.41 at 512, about the same at 1024 and 2048 (the batch, ~93 B per pair,
+// then outgrows L1, but the passes stream through it).
+constexpr size_t kPairBatch = 512;
 
 enum class Isa { Generic, X86V3, X86V4 };
 
