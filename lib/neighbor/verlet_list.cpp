@@ -59,6 +59,32 @@ inline CellCoords cell_coords(size_t c, int cells) {
   return {static_cast<int>(c / (side * side)), static_cast<int>((c / side) % side), static_cast<int>(c % side)};
 }
 
+// The 27 cells around a cell of a cell-ordered grid as runs of slots: a z column's three cells are one run
+// where they do not wrap around the box.
+struct CellStencil {
+  size_t cell = SIZE_MAX;
+  SlotRun runs[27];
+  size_t nruns = 0;
+  void set(const std::vector<uint32_t>& head, size_t c, int cells) {
+    cell = c;
+    nruns = 0;
+    const CellCoords at = cell_coords(c, cells);
+    for (int ox = -1; ox <= 1; ++ox)
+      for (int oy = -1; oy <= 1; ++oy) {
+        const int nx = (at.x + ox + cells) % cells, ny = (at.y + oy + cells) % cells;
+        const size_t column = (static_cast<size_t>(nx) * cells + ny) * cells;
+        if (at.z > 0 && at.z + 1 < cells) {
+          runs[nruns++] = SlotRun{head[column + at.z - 1], head[column + at.z + 2]};
+          continue;
+        }
+        for (int oz = -1; oz <= 1; ++oz) {
+          const size_t nc = column + (at.z + oz + cells) % cells;
+          runs[nruns++] = SlotRun{head[nc], head[nc + 1]};
+        }
+      }
+  }
+};
+
 // Makes room for `need` entries in a list piece. The pieces keep their capacity from build to build (the join
 // shrinks the list's size, never its capacity), so this reallocates rarely; by a quarter, not the doubling of
 // std::vector::resize, because at a million spheres the list is the largest array there is, and a reallocation
@@ -222,7 +248,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   const double* fz = frac_z_.data();
   const double box2 = box * box;
   const bool one_type = ntypes_ == 1;
-  auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used) {
+  auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used, CellStencil& stencil) {
     const int32_t bi = s.body[i];
     const double sxi = fx[i], syi = fy[i], szi = fz[i];
     const double* cut2 = &list_cut2_[s.type[i] * ntypes_];
@@ -245,32 +271,28 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       scan(all.data(), all.size());
       return;
     }
-    const CellCoords at = cell_coords(grid_.cell_of[i], cells);
-    const int cx = at.x, cy = at.y, cz = at.z;
-    SlotRun runs[27];  // cell order: runs of slots > i, scanned in one call
+    if (!cell_ordered) {
+      const CellCoords at = cell_coords(grid_.cell_of[i], cells);
+      for (int ox = -1; ox <= 1; ++ox)
+        for (int oy = -1; oy <= 1; ++oy)
+          for (int oz = -1; oz <= 1; ++oz) {
+            const size_t c = ((static_cast<size_t>((at.x + ox + cells) % cells) * cells + (at.y + oy + cells) % cells) *
+                              cells) + (at.z + oz + cells) % cells;
+            scan(grid_.sorted.data() + grid_.head[c], grid_.head[c + 1] - grid_.head[c]);
+          }
+      return;
+    }
+    // Cell order: the stencil is runs of slots, the same for every sphere of the cell (computed when the cell
+    // changes: the divisions and wraps cost as much as a short scan), of which only slots > i count.
+    if (grid_.cell_of[i] != stencil.cell) stencil.set(grid_.head, grid_.cell_of[i], cells);
+    SlotRun runs[27];
     size_t nruns = 0, room = 8;
-    auto add_run = [&](size_t lo, size_t hi) {
-      if (hi <= lo) return;
+    for (size_t r = 0; r < stencil.nruns; ++r) {
+      const size_t lo = std::max<size_t>(stencil.runs[r].lo, i + 1), hi = stencil.runs[r].hi;
+      if (hi <= lo) continue;
       runs[nruns++] = SlotRun{lo, hi};
       room += hi - lo;
-    };
-    for (int ox = -1; ox <= 1; ++ox)
-      for (int oy = -1; oy <= 1; ++oy) {
-        const int nx = (cx + ox + cells) % cells, ny = (cy + oy + cells) % cells;
-        const size_t column = (static_cast<size_t>(nx) * cells + ny) * cells;
-        if (cell_ordered && cz > 0 && cz + 1 < cells) {
-          // the three cells cz-1 .. cz+1 of this column are one run of slots; only j > i count
-          add_run(std::max<size_t>(grid_.head[column + cz - 1], i + 1), grid_.head[column + cz + 2]);
-          continue;
-        }
-        for (int oz = -1; oz <= 1; ++oz) {
-          const size_t c = column + (cz + oz + cells) % cells;
-          if (cell_ordered)
-            add_run(std::max<size_t>(grid_.head[c], i + 1), grid_.head[c + 1]);
-          else
-            scan(grid_.sorted.data() + grid_.head[c], grid_.head[c + 1] - grid_.head[c]);
-        }
-      }
+    }
     if (nruns == 0) return;
     ensure_room(out, used + room);
     used += scan_runs(run, runs, nruns, out.data() + used);
@@ -285,9 +307,10 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   auto build_part = [&](int t) {
     std::vector<uint32_t>& piece = pieces_[t];  // keeps its size
     size_t used = 0;
+    CellStencil stencil;
     const auto [lo, hi] = slots_of_thread(pool, n, t);
     for (size_t i = lo; i < hi; ++i) {
-      collect(i, piece, used);
+      collect(i, piece, used, stencil);
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global below
     }
     part_used_[t] = used;
