@@ -301,7 +301,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   // Each thread lists a contiguous range of slots into its own piece; read in order, the pieces are the same
   // list for any thread count.
   const int parts = pool ? pool->size() : 1;
-  pieces_.resize(parts);
+  size_pieces(n, parts, pool);
   part_used_.assign(parts, 0);
   offsets_.assign(n + 1, 0);
   auto build_part = [&](int t) {
@@ -416,7 +416,7 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
     }
   }
   const int parts = pool ? pool->size() : 1;
-  pieces_.resize(parts);
+  size_pieces(n, parts, pool);
   part_used_.assign(parts, 0);
   offsets_.assign(n + 1, 0);
   auto build_part = [&](int t) {
@@ -489,6 +489,32 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
   if (pool) pool->run(build_part);
   else build_part(0);
   join_parts(n, parts, s, false, pool);
+}
+
+void VerletList::size_pieces(size_t n, int parts, ThreadPool* pool) {
+  // Each piece sized before the build for its thread's slots, from the last build's list over the same slots
+  // plus a tenth. A piece that grew during the build held its old and new arrays at once (a vector's
+  // reallocation copies), and after the pair loop's measured-rate split moves far (a disturbed stretch of a
+  // shared host) one piece needs most of the list: at 10^6 spheres on two threads that was 30-40 B per sphere
+  // more at the peak in some runs. The old array is freed before the new one is allocated (the build
+  // overwrites it), and a piece more than a quarter larger than its part gives its memory back (reallocating
+  // costs a page-faulted pass over the piece: ~1% of a rebuild interval at 10^6 spheres, if it happened at each).
+  pieces_.resize(parts);
+  if (offsets_.size() != n + 1) return;  // no earlier build of this size: reserve_for_uniform_density's sizes
+  for (int t = 0; t < parts; ++t) {
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
+    const size_t want = static_cast<size_t>(1.1 * static_cast<double>(offsets_[hi] - offsets_[lo])) + 1024;
+    std::vector<uint32_t>& piece = pieces_[t];
+    if (piece.capacity() >= want && piece.capacity() <= want + want / 4) continue;
+    std::vector<uint32_t>().swap(piece);
+    piece.resize(want);
+  }
+}
+
+size_t VerletList::list_bytes() const {
+  size_t bytes = offsets_.capacity() * sizeof(uint32_t);
+  for (const std::vector<uint32_t>& piece : pieces_) bytes += piece.capacity() * sizeof(uint32_t);
+  return bytes;
 }
 
 void VerletList::reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts) {

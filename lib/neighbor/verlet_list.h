@@ -71,6 +71,8 @@ class VerletList {
   // The neighbours of sphere i: neighbours_of(i)[0 .. offsets()[i + 1] - offsets()[i]).
   const uint32_t* neighbours_of(size_t i) const;
   size_t pair_count() const { return offsets_.empty() ? 0 : offsets_.back(); }
+  // The memory the list holds (offsets and the pieces' capacities).
+  size_t list_bytes() const;
   uint64_t build_count() const { return builds_; }
   // Different for every build of every list in the process (never 0): what a cache of anything derived from
   // the list is keyed on.
@@ -97,6 +99,7 @@ class VerletList {
   // Makes the per-thread pieces' offsets global; checks every sphere's neighbour count unless degrees_bounded.
   void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
   void reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts);
+  void size_pieces(size_t n, int parts, ThreadPool* pool);
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const;
   bool needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, double next_allowed,
                               ThreadPool* pool) const;

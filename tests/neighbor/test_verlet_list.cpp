@@ -186,6 +186,39 @@ TEST(VerletList, PiecesOfAParallelBuildReadAsTheOneThreadList) {
   }
 }
 
+// The pair loop's split of the slots between threads follows their measured speeds and can move far between
+// builds; the pieces are resized for the new split before the build, so the list's memory stays close to its
+// size (a piece grown during the build held two copies), and the list is the same.
+TEST(VerletList, ASplitThatMovesFarKeepsTheListCompact) {
+  const double box = 16.0;
+  VerletList plain;
+  plain.configure({1.0}, 1, 0.3);
+  Cloud c = random_cloud(4000, box, 31);
+  std::fill(c.type.begin(), c.type.end(), 0);
+  c = in_cell_order(c, plain, box);
+  plain.build(c.coords(), box);
+  ThreadPool pool(2);
+  VerletList list;
+  list.configure({1.0}, 1, 0.3);
+  const size_t n = c.x.size();
+  for (size_t first_share : {n / 2, n / 8, 7 * n / 8, n / 2}) {
+    pool.prefer_split({0, first_share, n});
+    list.build(c.coords(), box, &pool);
+    ASSERT_EQ(list.offsets(), plain.offsets());
+    for (size_t i = 0; i < n; ++i)
+      for (uint32_t k = 0; k < list.offsets()[i + 1] - list.offsets()[i]; ++k)
+        ASSERT_EQ(list.neighbours_of(i)[k], plain.neighbours_of(i)[k]) << "sphere " << i;
+    // The same spheres each time, so each piece's part is known exactly: a piece holds at most 1.25 x (its
+    // pairs plus a tenth, plus 1024 entries). Kept from the build before, as they were, the pieces would hold
+    // about 1.6x the pairs after the first move (one piece at its old half, the other grown by a quarter past
+    // its 7/8).
+    const double pairs_bytes = static_cast<double>(list.pair_count() * sizeof(uint32_t));
+    const double offsets_bytes = static_cast<double>((n + 1) * sizeof(uint32_t));
+    EXPECT_LE(static_cast<double>(list.list_bytes()), 1.25 * (1.1 * pairs_bytes + 2 * 1024 * 4) + offsets_bytes + 64)
+        << "split at " << first_share;
+  }
+}
+
 TEST(VerletList, RebuildsWhenMotionOrBoxScalingMayExceedTheSkin) {
   Cloud c = random_cloud(300, 12.0, 5);
   VerletList list;
