@@ -495,10 +495,11 @@ void VerletList::size_pieces(size_t n, int parts, ThreadPool* pool) {
   // Each piece sized before the build for its thread's slots, from the last build's list over the same slots
   // plus a tenth. A piece that grew during the build held its old and new arrays at once (a vector's
   // reallocation copies), and after the pair loop's measured-rate split moves far (a disturbed stretch of a
-  // shared host) one piece needs most of the list: at 10^6 spheres on two threads that was 30-40 B per sphere
-  // more at the peak in some runs. The old array is freed before the new one is allocated (the build
-  // overwrites it), and a piece more than a quarter larger than its part gives its memory back (reallocating
-  // costs a page-faulted pass over the piece: ~1% of a rebuild interval at 10^6 spheres, if it happened at each).
+  // shared host) one piece needs most of the list: 30-40 B per sphere at 10^6 spheres, one suspect for the
+  // run-dependent peak on two threads there (docs/performance.md: not all of it). The old array is freed
+  // before the new one is allocated (the build overwrites it), and a piece more than a quarter larger than its
+  // part gives its memory back (reallocating costs a page-faulted pass over the piece: ~1% of a rebuild
+  // interval at 10^6 spheres, if it happened at each).
   pieces_.resize(parts);
   if (offsets_.size() != n + 1) return;  // no earlier build of this size: reserve_for_uniform_density's sizes
   for (int t = 0; t < parts; ++t) {

@@ -19,6 +19,7 @@
 #include "bench_options.h"
 #include "io/scene_file.h"
 #include "sim/simulation.h"
+#include "parallel/memory_policy.h"
 
 namespace {
 
@@ -139,6 +140,7 @@ void report(const std::vector<Timed>& timed, const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fpk::keep_large_blocks_mapped();  // parallel/memory_policy.h: the peak at 10^6 spheres
   Options o;
   std::vector<Timed> timed;
   try {

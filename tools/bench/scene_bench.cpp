@@ -13,6 +13,7 @@
 #include "io/error.h"
 #include "io/scene_file.h"
 #include "peak_memory.h"
+#include "parallel/memory_policy.h"
 
 namespace {
 
@@ -21,6 +22,7 @@ constexpr int kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2;
 }  // namespace
 
 int main(int argc, char** argv) {
+  fpk::keep_large_blocks_mapped();  // parallel/memory_policy.h: the peak at 10^6 spheres
   bench::BenchOptions opt;
   std::unique_ptr<fpk::Simulation> sim;
   try {

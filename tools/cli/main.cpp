@@ -10,6 +10,7 @@
 #include "io/error.h"
 #include "options.h"
 #include "usage.h"
+#include "parallel/memory_policy.h"
 
 namespace {
 
@@ -30,6 +31,7 @@ int help(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fpk::keep_large_blocks_mapped();  // parallel/memory_policy.h: the peak at 10^6 spheres
   const std::vector<std::string> all(argv + 1, argv + argc);
   if (all.empty()) {
     std::fprintf(stderr, "%s", cli::kMainUsage);
