@@ -65,6 +65,8 @@ void PairKernelScratch::prepare(PairKernelState& k, int64_t* forces, size_t long
   take(k.bi, 4);
   take(k.bj, 4);
   take(k.bc, 4);
+  take(k.run_i, 4);
+  take(k.run_end, 4);
   take(k.bad, 1);
 }
 

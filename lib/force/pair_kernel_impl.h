@@ -92,6 +92,7 @@ struct Batch {
   double* theta;                    // the noise of each pair, where batch_noise draws it
   int64_t *qx, *qy, *qz, *qw, *qe;  // fixed-point force components, virial and energy of each pair
   uint8_t* bad;                     // the pair left the fixed-point range (or is NaN)
+  uint32_t *run_i, *run_end;        // run r: sphere run_i[r]'s pairs end at run_end[r] (one run per sphere i)
 };
 
 // One pair: exactly pair_terms() of pair_law.h with the noise of fpk::pair_noise.
@@ -274,53 +275,77 @@ inline int64_t* sums_of(const fpk::PairKernelState& ts, uint32_t j) {
              : ts.spill + 3 * (size_t{ts.spill_at[j >> K::kSpillBlockShift]} + (j & (K::kSpillBlock - 1)));
 }
 
-// Integer sums of pairs [0, m) of the batch; the bad pairs are recorded (the caller reports the first).
+// The exact sum of v[0, m) for m < 2^32, in a loop that vectorises (AVX2 has no 128-bit adds): each
+// v + 2^63, an unsigned 64-bit integer, is summed by its 32-bit halves, whose sums cannot wrap.
+inline fpk::int128 exact_sum(const int64_t* __restrict v, size_t m) {
+  uint64_t hi = 0, lo = 0;
+  for (size_t q = 0; q < m; ++q) {
+    const uint64_t u = static_cast<uint64_t>(v[q]) ^ (uint64_t{1} << 63);
+    hi += u >> 32;
+    lo += u & 0xFFFFFFFFu;
+  }
+  return (static_cast<fpk::int128>(hi) << 32) + static_cast<fpk::int128>(lo) - (static_cast<fpk::int128>(m) << 63);
+}
+
+// min(start, r2[0, m)) for non-negative, non-NaN doubles (the r^2 of pairs inside their cutoff; start >= 0 or
+// +inf), whose order is that of their bit patterns: an integer minimum, which vectorises, with the same result.
+inline double smallest(const double* __restrict r2, size_t m, double start) {
+  int64_t best = __builtin_bit_cast(int64_t, start);
+  for (size_t q = 0; q < m; ++q) {
+    const int64_t bits = __builtin_bit_cast(int64_t, r2[q]);
+    best = bits < best ? bits : best;
+  }
+  return __builtin_bit_cast(double, best);
+}
+
+// Integer sums of pairs [0, m) of the batch, runs [0, nr) of them (Batch::run_i); the bad pairs are recorded
+// (the caller reports the first).
 template <int N, bool kNoise, bool kOneType, bool kEnergy, bool kSpill>
-void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, const BatchCounts& counts,
+void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, size_t nr, const BatchCounts& counts,
                 fpk::PairKernelState& ts) {
   int64_t* f = ts.f;  // sphere i is always the thread's own
-  fpk::int128 virial = 0, energy = 0;
   double* min_r2 = ts.min_r2;
-  double min_one = min_r2[0];
-  // A batch lists the pairs of one sphere i after another: i's share is summed in registers and added when
-  // i changes (integer sums: the same result; the fixed-point bound covers every partial sum).
-  uint32_t cur = m > 0 ? b.i[0] : 0;
-  int64_t sx = 0, sy = 0, sz = 0;
+  // The reductions over the whole batch in passes that vectorise; the force sums below are scattered.
+  ts.virial += exact_sum(b.qw, m);
+  if (kEnergy) ts.energy += exact_sum(b.qe, m);
+  if (kOneType) min_r2[0] = smallest(b.r2, m, min_r2[0]);
+  // Sphere j's share is scattered pair by pair. Sphere i's, of a run of pairs, is the difference of running
+  // sums at the run's two ends: the running sums overwrite the pairs' forces, and the sums of i follow run by
+  // run, with no branch per pair on where a run ends (unsigned, so that a running sum may wrap: the
+  // differences are the runs' sums, which the fixed-point bound keeps in range).
+  uint64_t px = 0, py = 0, pz = 0;
   for (size_t q = 0; q < m; ++q) {
-    const uint32_t i = b.i[q], j = b.j[q];
+    const uint32_t j = b.j[q];
     const int64_t qx = b.qx[q], qy = b.qy[q], qz = b.qz[q];
-    const double r2 = b.r2[q];
-    if (kOneType) {
-      min_one = r2 < min_one ? r2 : min_one;
-    } else {
+    if (!kOneType) {
+      const double r2 = b.r2[q];
       double& mc = min_r2[b.c[q]];
       mc = r2 < mc ? r2 : mc;
     }
-    if (i != cur) {
-      f[3 * size_t{cur} + 0] += sx;
-      f[3 * size_t{cur} + 1] += sy;
-      f[3 * size_t{cur} + 2] += sz;
-      cur = i;
-      sx = sy = sz = 0;
-    }
-    sx += qx;
-    sy += qy;
-    sz += qz;
     int64_t* fj = sums_of<kSpill>(ts, j);
     fj[0] -= qx;
     fj[1] -= qy;
     fj[2] -= qz;
-    virial += b.qw[q];
-    if (kEnergy) energy += b.qe[q];
+    px += static_cast<uint64_t>(qx);
+    py += static_cast<uint64_t>(qy);
+    pz += static_cast<uint64_t>(qz);
+    b.qx[q] = static_cast<int64_t>(px);
+    b.qy[q] = static_cast<int64_t>(py);
+    b.qz[q] = static_cast<int64_t>(pz);
   }
-  if (m > 0) {
-    f[3 * size_t{cur} + 0] += sx;
-    f[3 * size_t{cur} + 1] += sy;
-    f[3 * size_t{cur} + 2] += sz;
+  uint64_t ex = 0, ey = 0, ez = 0;  // the running sums where the previous run ended
+  for (size_t r = 0; r < nr; ++r) {
+    int64_t* fi = f + 3 * size_t{b.run_i[r]};
+    const size_t last = b.run_end[r] - 1;
+    const uint64_t nx = static_cast<uint64_t>(b.qx[last]), ny = static_cast<uint64_t>(b.qy[last]),
+                   nz = static_cast<uint64_t>(b.qz[last]);
+    fi[0] += static_cast<int64_t>(nx - ex);
+    fi[1] += static_cast<int64_t>(ny - ey);
+    fi[2] += static_cast<int64_t>(nz - ez);
+    ex = nx;
+    ey = ny;
+    ez = nz;
   }
-  if (kOneType) min_r2[0] = min_one;
-  ts.virial += virial;
-  ts.energy += energy;
   ts.heavy += counts.heavy;
   if (counts.bad > 0)
     for (size_t q = 0; q < m; ++q)
@@ -519,20 +544,25 @@ constexpr size_t kListAhead = 256;
 // N > 0: every pair has exponent N; N = 0: each pair its own. kOneType: a single sphere type, one coefficient.
 template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
 void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::PairKernelState& ts) {
-  const Batch b{ts.bi, ts.bj, ts.bc, ts.dx, ts.dy, ts.dz, ts.r2, ts.theta, ts.qx, ts.qy, ts.qz, ts.qw, ts.qe, ts.bad};
+  const Batch b{ts.bi,    ts.bj, ts.bc, ts.dx, ts.dy, ts.dz,  ts.r2,    ts.theta,
+                ts.qx,    ts.qy, ts.qz, ts.qw, ts.qe, ts.bad, ts.run_i, ts.run_end};
   const size_t flush_at = ts.batch_capacity - ts.max_count;  // room for one more sphere's list
-  size_t m = 0;
+  size_t m = 0, nr = 0;
   for (size_t i = lo; i < hi; ++i) {
     if (i + kListAhead < hi) __builtin_prefetch(a.nbr + (a.offsets[i + kListAhead] - a.nbr_base), 0, 3);
     const uint32_t* js = a.nbr + (a.offsets[i] - a.nbr_base);
     const size_t count = a.offsets[i + 1] - a.offsets[i];
+    const size_t begin = m;
     m = separations<kOneType>(a, b, m, static_cast<uint32_t>(i), js, count);
+    b.run_i[nr] = static_cast<uint32_t>(i);
+    b.run_end[nr] = static_cast<uint32_t>(m);
+    nr += m != begin;
     if (m >= flush_at || i + 1 == hi) {
       if (kNoise && kNoisePass) batch_noise(a, b, m);
       const BatchCounts counts = batch_forces<N, kNoise, kOneType, kOffsets, kEnergy>(a, b, m);
-      if (ts.spill) batch_sums<N, kNoise, kOneType, kEnergy, true>(a, b, m, counts, ts);
-      else batch_sums<N, kNoise, kOneType, kEnergy, false>(a, b, m, counts, ts);
-      m = 0;
+      if (ts.spill) batch_sums<N, kNoise, kOneType, kEnergy, true>(a, b, m, nr, counts, ts);
+      else batch_sums<N, kNoise, kOneType, kEnergy, false>(a, b, m, nr, counts, ts);
+      m = nr = 0;
     }
   }
 }
