@@ -67,7 +67,6 @@ void PairKernelScratch::prepare(PairKernelState& k, int64_t* forces, size_t long
   take(k.bc, 4);
   take(k.run_i, 4);
   take(k.run_end, 4);
-  take(k.bad, 1);
 }
 
 PairRangeKernel pair_kernel_for(int uniform_n, bool noise, bool one_type, bool offsets, bool energy) {

@@ -60,10 +60,9 @@ struct PairKernelState {
   double *dx = nullptr, *dy = nullptr, *dz = nullptr, *r2 = nullptr;
   double* theta = nullptr;  // the pairs' noise, where a pass of its own draws it (AVX2)
   int64_t *qx = nullptr, *qy = nullptr, *qz = nullptr, *qw = nullptr, *qe = nullptr;
-  uint8_t* bad = nullptr;
   uint32_t *run_i = nullptr, *run_end = nullptr;  // the batch's spheres i with pairs, and where their pairs end
-  // bytes per batch entry: 5 uint32_t, 5 double, 5 int64_t, 1 uint8_t
-  static constexpr size_t kBatchBytesPerPair = 5 * 4 + 5 * 8 + 5 * 8 + 1;
+  // bytes per batch entry: 5 uint32_t, 5 double, 5 int64_t
+  static constexpr size_t kBatchBytesPerPair = 5 * 4 + 5 * 8 + 5 * 8;
 };
 
 // Owns the batch arrays of one thread's kernel state.

@@ -91,7 +91,6 @@ struct Batch {
   double *dx, *dy, *dz, *r2;
   double* theta;                    // the noise of each pair, where batch_noise draws it
   int64_t *qx, *qy, *qz, *qw, *qe;  // fixed-point force components, virial and energy of each pair
-  uint8_t* bad;                     // the pair left the fixed-point range (or is NaN)
   uint32_t *run_i, *run_end;        // run r: sphere run_i[r]'s pairs end at run_end[r] (one run per sphere i)
 };
 
@@ -135,6 +134,34 @@ inline __attribute__((always_inline)) PairEval eval_pair(const PairReads& a, con
 // math/split_conversions.h): the same doubles.
 constexpr bool kNoisePass = true;
 
+// Four pairs' counters, one 32-bit word per 64-bit lane.
+struct PhiloxLanes {
+  __m256i c0, c1, c2, c3;
+};
+
+// Ten rounds on two groups of four pairs at once: a round's product waits on the one before (about five cycles
+// on Zen 3), so one group alone leaves the multipliers idle; the key words are xor-ed with c1 and c3 off that
+// chain.
+inline __attribute__((always_inline)) void philox_rounds(PhiloxLanes& s, PhiloxLanes& t, const uint32_t* k0,
+                                                         const uint32_t* k1) {
+  const __m256i mul0 = _mm256_set1_epi64x(fpk::philox_detail::kM0);
+  const __m256i mul1 = _mm256_set1_epi64x(fpk::philox_detail::kM1);
+  auto round = [&](PhiloxLanes& v, __m256i key0, __m256i key1) {
+    const __m256i p0 = _mm256_mul_epu32(v.c0, mul0), p1 = _mm256_mul_epu32(v.c2, mul1);
+    const __m256i x1 = _mm256_xor_si256(v.c1, key0), x3 = _mm256_xor_si256(v.c3, key1);
+    v.c0 = _mm256_xor_si256(_mm256_srli_epi64(p1, 32), x1);
+    v.c2 = _mm256_xor_si256(_mm256_srli_epi64(p0, 32), x3);
+    v.c1 = p1;
+    v.c3 = p0;
+  };
+#pragma GCC unroll 10
+  for (int r = 0; r < 10; ++r) {
+    const __m256i key0 = _mm256_set1_epi64x(k0[r]), key1 = _mm256_set1_epi64x(k1[r]);
+    round(s, key0, key1);
+    round(t, key0, key1);
+  }
+}
+
 inline void batch_noise(const fpk::PairKernelArgs& a, const Batch& b, size_t m) {
   const uint32_t* id = a.id;
   uint32_t k0[10], k1[10];
@@ -146,43 +173,46 @@ inline void batch_noise(const fpk::PairKernelArgs& a, const Batch& b, size_t m) 
   }
   const __m256i step0 = _mm256_set1_epi64x(static_cast<uint32_t>(a.step));
   const __m256i step1 = _mm256_set1_epi64x(static_cast<uint32_t>(a.step >> 32));
-  const __m256i mul0 = _mm256_set1_epi64x(fpk::philox_detail::kM0);
-  const __m256i mul1 = _mm256_set1_epi64x(fpk::philox_detail::kM1);
   const __m256i low32 = _mm256_set1_epi64x(0xFFFFFFFF);
   const __m256i even = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
   const __m128i sign = _mm_set1_epi32(static_cast<int>(0x80000000u));
-  const size_t m4 = m & ~size_t{3};
-  for (size_t q = 0; q < m4; q += 4) {
+  auto counters = [&](size_t q) {
     const __m128i ia = _mm_setr_epi32(static_cast<int>(id[b.i[q]]), static_cast<int>(id[b.i[q + 1]]),
                                       static_cast<int>(id[b.i[q + 2]]), static_cast<int>(id[b.i[q + 3]]));
     const __m128i ja = _mm_setr_epi32(static_cast<int>(id[b.j[q]]), static_cast<int>(id[b.j[q + 1]]),
                                       static_cast<int>(id[b.j[q + 2]]), static_cast<int>(id[b.j[q + 3]]));
-    __m256i c0 = step0, c1 = step1;
-    __m256i c2 = _mm256_cvtepu32_epi64(_mm_min_epu32(ia, ja)), c3 = _mm256_cvtepu32_epi64(_mm_max_epu32(ia, ja));
-    for (int r = 0; r < 10; ++r) {
-      const __m256i p0 = _mm256_mul_epu32(c0, mul0), p1 = _mm256_mul_epu32(c2, mul1);
-      c0 = _mm256_xor_si256(_mm256_xor_si256(_mm256_srli_epi64(p1, 32), c1), _mm256_set1_epi64x(k0[r]));
-      c2 = _mm256_xor_si256(_mm256_xor_si256(_mm256_srli_epi64(p0, 32), c3), _mm256_set1_epi64x(k1[r]));
-      c1 = p1;
-      c3 = p0;
-    }
-    // signed_odd_split(c0, c1): a = (c0 - 2^31) 2^22, b = 2 (c1 >> 11) + 1, from the words' low 32 bits.
-    const __m256i tail = _mm256_add_epi64(_mm256_slli_epi64(_mm256_srli_epi64(_mm256_and_si256(c1, low32), 11), 1),
-                                          _mm256_set1_epi64x(1));
-    const __m128i hi32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(c0, even));
+    return PhiloxLanes{step0, step1, _mm256_cvtepu32_epi64(_mm_min_epu32(ia, ja)),
+                       _mm256_cvtepu32_epi64(_mm_max_epu32(ia, ja))};
+  };
+  // signed_odd_split(c0, c1): a = (c0 - 2^31) 2^22, b = 2 (c1 >> 11) + 1, from the words' low 32 bits.
+  auto store_uniform = [&](const PhiloxLanes& v, size_t q) {
+    const __m256i tail = _mm256_add_epi64(
+        _mm256_slli_epi64(_mm256_srli_epi64(_mm256_and_si256(v.c1, low32), 11), 1), _mm256_set1_epi64x(1));
+    const __m128i hi32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(v.c0, even));
     const __m128i lo32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(tail, even));
     const __m256d av = _mm256_mul_pd(_mm256_cvtepi32_pd(_mm_xor_si128(hi32, sign)), _mm256_set1_pd(0x1p22));
     const __m256d bv = _mm256_cvtepi32_pd(lo32);
     const __m256d u = _mm256_mul_pd(_mm256_mul_pd(_mm256_add_pd(av, bv), _mm256_set1_pd(0x1p-53)),
                                     _mm256_set1_pd(1.7320508075688772));
     _mm256_storeu_pd(b.theta + q, u);
+  };
+  const size_t m8 = m & ~size_t{7};
+  for (size_t q = 0; q < m8; q += 8) {
+    PhiloxLanes s = counters(q), t = counters(q + 4);
+    philox_rounds(s, t, k0, k1);
+    store_uniform(s, q);
+    store_uniform(t, q + 4);
   }
-  for (size_t q = m4; q < m; ++q) b.theta[q] = noise_of(a.seed, a.step, id[b.i[q]], id[b.j[q]]);
+  for (size_t q = m8; q < m; ++q) b.theta[q] = noise_of(a.seed, a.step, id[b.i[q]], id[b.j[q]]);
 }
 #else
 constexpr bool kNoisePass = false;
 inline void batch_noise(const fpk::PairKernelArgs&, const Batch&, size_t) {}
 #endif
+
+// The virial of a pair that left the fixed-point range (no valid one is below -2^62): the flag that
+// batch_sums looks for when a batch has such pairs, and takes out of the virial sum again.
+constexpr int64_t kBadPair = INT64_MIN;
 
 struct BatchCounts {
   int heavy = 0, bad = 0;
@@ -190,7 +220,8 @@ struct BatchCounts {
 
 // The force law and its fixed-point conversion for pairs [0, m) of the batch: exactly pair_terms() of
 // pair_law.h and the checks of fixed_point.h, lane by lane. A pair out of range is converted as zero (no
-// out-of-range float -> integer conversion) and flagged; the flags are looked at only if there is one.
+// out-of-range float -> integer conversion) and flagged by its virial (kBadPair); the flags are looked at only
+// if there is one.
 template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
 BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m) {
   const fpk::PairCoeff* coeff = a.coeff;
@@ -210,11 +241,12 @@ BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m)
   int64_t* __restrict QZ = b.qz;
   int64_t* __restrict QW = b.qw;
   int64_t* __restrict QE = b.qe;
-  uint8_t* __restrict BAD = b.bad;
   const PairReads reads{a.vx, a.vy, a.vz, a.id, a.seed, a.step, a.kappa, a.random_amplitude};
   const double to_fixed = a.force_to_fixed, e_to_fixed = a.energy_to_fixed;
   const double max_f = a.max_pair_force, heavy_f = a.heavy_pair_force, max_e = a.max_pair_energy;
-  int heavy = 0, bad = 0;
+  // 64-bit counts: the loop's narrowest type sets its vectorisation factor (one byte or int would make it 32 or
+  // 8 pairs per iteration, each double spread over 8 or 2 registers, and the registers spill).
+  int64_t heavy = 0, bad = 0;
 #pragma GCC ivdep
   for (size_t q = 0; q < m; ++q) {
     const uint32_t i = BI[q], j = BJ[q];
@@ -252,17 +284,17 @@ BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m)
       w = fc * (dx * ex + dy * ey + dz * ez);  // the same either way round: products of exact negations
     }
     const bool ok_w = ok_f & (std::fabs(w) < max_e);
-    QW[q] = trunc_to_int64((ok_w ? w : 0.0) * e_to_fixed);
+    const int64_t qw = trunc_to_int64((ok_w ? w : 0.0) * e_to_fixed);
     bool ok = ok_w;
     if (kEnergy) {
       const double phi = c.epsilon * sr_n;
       ok = ok_w & (phi < max_e);
       QE[q] = trunc_to_int64((ok ? phi : 0.0) * e_to_fixed);
     }
-    BAD[q] = !ok;
+    QW[q] = ok ? qw : kBadPair;
     bad += !ok;
   }
-  return {heavy, bad};
+  return {static_cast<int>(heavy), static_cast<int>(bad)};
 }
 
 // Where slot j's sums go (PairKernelState): kSpill false when the thread's pairs reach no slot outside its own.
@@ -349,7 +381,8 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, size_t n
   ts.heavy += counts.heavy;
   if (counts.bad > 0)
     for (size_t q = 0; q < m; ++q)
-      if (b.bad[q]) {
+      if (b.qw[q] == kBadPair) {
+        ts.virial -= kBadPair;  // the flag entered exact_sum; a bad pair adds zero, as its forces do
         const uint32_t i = b.i[q], j = b.j[q];
         const fpk::PairCoeff& c = a.coeff[kOneType ? 0 : b.c[q]];
         const PairReads reads{a.vx, a.vy, a.vz, a.id, a.seed, a.step, a.kappa, a.random_amplitude};
@@ -545,7 +578,7 @@ constexpr size_t kListAhead = 256;
 template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
 void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::PairKernelState& ts) {
   const Batch b{ts.bi,    ts.bj, ts.bc, ts.dx, ts.dy, ts.dz,  ts.r2,    ts.theta,
-                ts.qx,    ts.qy, ts.qz, ts.qw, ts.qe, ts.bad, ts.run_i, ts.run_end};
+                ts.qx,    ts.qy, ts.qz, ts.qw, ts.qe, ts.run_i, ts.run_end};
   const size_t flush_at = ts.batch_capacity - ts.max_count;  // room for one more sphere's list
   size_t m = 0, nr = 0;
   for (size_t i = lo; i < hi; ++i) {
