@@ -105,6 +105,30 @@ inline double fraction_distance2(double dx, double dy, double dz, double box2) {
 }  // namespace
 
 
+std::vector<size_t> VerletList::count_per_type(const SphereCoords& s) const {
+  std::vector<size_t> per_type(ntypes_, 0);
+  if (ntypes_ == 1) per_type[0] = s.count;
+  else for (size_t i = 0; i < s.count; ++i) ++per_type[s.type[i]];
+  return per_type;
+}
+
+// Size classes: when the list ranges of the type pairs present differ by more than 1.5x (a 6:1 mixture:
+// 2.4 against 13), a grid sized by the largest would give small spheres hundreds of candidates, or fall
+// back to all pairs. The grid is then sized by the smallest range, each type has its own cell lists, and a
+// pair of types is searched over its own stencil from the rarer type's side (few big spheres each look at a
+// wide stencil of small ones, instead of many small spheres at a wide stencil of mostly empty cells).
+double VerletList::size_class_range(const std::vector<size_t>& per_type) const {
+  double min_range = 0.0, max_range = 0.0;
+  for (int a = 0; a < ntypes_; ++a)
+    for (int b = 0; b < ntypes_; ++b) {
+      if (per_type[a] == 0 || per_type[b] == 0) continue;
+      const double r = std::sqrt(list_cut2_[a * ntypes_ + b]);
+      min_range = min_range == 0.0 ? r : std::min(min_range, r);
+      max_range = std::max(max_range, r);
+    }
+  return ntypes_ > 1 && max_range > 1.5 * min_range ? min_range : 0.0;
+}
+
 void VerletList::configure(std::vector<double> cut, int ntypes, double skin) {
   ntypes_ = ntypes;
   skin_ = skin;
@@ -153,7 +177,8 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
                                ThreadPool* pool) const {
   const size_t n = s.count;
   const double inv_box = 1.0 / box;
-  const int cells = std::max(1, cells_per_side(box, n, max_cut_ + skin_));
+  const double class_range = size_class_range(count_per_type(s));
+  const int cells = std::max(1, cells_per_side(box, n, class_range > 0.0 ? class_range : max_cut_ + skin_));
   // The cells that build() will find (the same wrapping, the same rounding), computed a block at a time so
   // that no n-sized arrays of fractions are needed.
   std::vector<uint32_t> cell_of(n);
@@ -204,25 +229,11 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   static std::atomic<uint64_t> last_stamp{0};
   stamp_ = ++last_stamp;
 
-  // Size classes: when the list ranges of the type pairs present differ by more than 1.5x (a 6:1 mixture:
-  // 2.4 against 13), a grid sized by the largest would give small spheres hundreds of candidates, or fall
-  // back to all pairs. The grid is then sized by the smallest range, each type has its own cell lists, and a
-  // pair of types is searched over its own stencil from the rarer type's side (few big spheres each look at a
-  // wide stencil of small ones, instead of many small spheres at a wide stencil of mostly empty cells).
-  std::vector<size_t> per_type(ntypes_, 0);
-  if (ntypes_ == 1) per_type[0] = n;
-  else for (size_t i = 0; i < n; ++i) ++per_type[s.type[i]];
-  double min_range = 0.0, max_range = 0.0;
-  for (int a = 0; a < ntypes_; ++a)
-    for (int b = 0; b < ntypes_; ++b) {
-      if (per_type[a] == 0 || per_type[b] == 0) continue;
-      const double r = std::sqrt(list_cut2_[a * ntypes_ + b]);
-      min_range = min_range == 0.0 ? r : std::min(min_range, r);
-      max_range = std::max(max_range, r);
-    }
-  const bool by_class = ntypes_ > 1 && max_range > 1.5 * min_range;
+  const std::vector<size_t> per_type = count_per_type(s);
+  const double class_range = size_class_range(per_type);
+  const bool by_class = class_range > 0.0;
   if (builds_ == 1) reserve_for_uniform_density(per_type, box, pool ? pool->size() : 1);
-  grid_.side = by_class ? cells_per_side(box, n, min_range) : cells_per_side(box, n, max_cut_ + skin_);
+  grid_.side = cells_per_side(box, n, by_class ? class_range : max_cut_ + skin_);
   if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_);
   const int cells = grid_.side;
   by_class_ = by_class && cells > 0;
@@ -374,12 +385,20 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
     for (size_t c = 0; c < ncell; ++c) type_head[t][c + 1] += type_head[t][c];
     type_sorted[t].resize(per_type[t]);
   }
+  // With the slots in cell order (the simulation sorts them before a build), each type's list is in slot
+  // order too: a same-type candidate run is then cut to the slots above i before the scan, not after it (half
+  // the distances; index_in_type[i] is i's place in its type's list).
+  bool slot_ordered = true;
+  for (size_t k = 0; k < n && slot_ordered; ++k) slot_ordered = grid_.sorted[k] == k;
+  std::vector<uint32_t> index_in_type(slot_ordered ? n : 0);
   {
     std::vector<std::vector<uint32_t>> fill(nt);
     for (int t = 0; t < nt; ++t) fill[t].assign(type_head[t].begin(), type_head[t].end() - 1);
     for (size_t k = 0; k < n; ++k) {  // grid_.sorted is in cell order: each type's list is too
       const uint32_t i = grid_.sorted[k];
-      type_sorted[s.type[i]][fill[s.type[i]][grid_.cell_of[i]]++] = i;
+      const uint32_t at = fill[s.type[i]][grid_.cell_of[i]]++;
+      type_sorted[s.type[i]][at] = i;
+      if (slot_ordered) index_in_type[i] = at;
     }
   }
   // A pair of types a != b is listed from the type with fewer spheres (ties: the lower type); a pair of the
@@ -438,6 +457,7 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
         const std::vector<uint32_t>& head = type_head[b];
         const uint32_t* slot_of_index = type_sorted[b].data();
         size_t nruns = 0, room = 8;
+        const size_t first_index = a == b && slot_ordered ? size_t{index_in_type[i]} + 1 : 0;
         // Scans the runs collected so far and maps their indices to slots (only j > i within one type).
         auto flush = [&] {
           if (nruns == 0) return;
@@ -455,6 +475,7 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
           room = 8;
         };
         auto add_run = [&](size_t k0, size_t k1) {
+          k0 = std::max(k0, first_index);
           if (k1 <= k0) return;
           if (nruns == kRuns) flush();
           runs[nruns++] = SlotRun{k0, k1};

@@ -95,6 +95,9 @@ class VerletList {
     std::vector<uint32_t> cell_of;
   };
   int cells_per_side(double box, size_t n, double range) const;
+  std::vector<size_t> count_per_type(const SphereCoords& s) const;
+  // The smallest list range when the scene's ranges call for size classes, else 0.
+  double size_class_range(const std::vector<size_t>& per_type) const;
   void build_by_class(const SphereCoords& s, double box, ThreadPool* pool, const std::vector<size_t>& per_type);
   // Makes the per-thread pieces' offsets global; checks every sphere's neighbour count unless degrees_bounded.
   void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
