@@ -129,6 +129,12 @@ double VerletList::size_class_range(const std::vector<size_t>& per_type) const {
   return ntypes_ > 1 && max_range > 1.5 * min_range ? min_range : 0.0;
 }
 
+bool VerletList::slots_in_cell_order() const {
+  for (size_t k = 0; k < grid_.sorted.size(); ++k)
+    if (grid_.sorted[k] != k) return false;
+  return true;
+}
+
 void VerletList::configure(std::vector<double> cut, int ntypes, double skin) {
   ntypes_ = ntypes;
   skin_ = skin;
@@ -246,8 +252,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   // When the slots are already in cell order (the simulation sorts them just before a build), every slot
   // of a lower cell is a lower slot, the cells of a z column are consecutive slots, and a candidate range
   // is a plain run of slots: the distance loop reads contiguous memory and vectorises.
-  bool cell_ordered = cells > 0;
-  for (size_t k = 0; k < n && cell_ordered; ++k) cell_ordered = grid_.sorted[k] == k;
+  const bool cell_ordered = cells > 0 && slots_in_cell_order();
   cell_ordered_ = cell_ordered;
 
   // Candidates of slot i: the slots j > i of its 27 cells (or all j > i without a grid). Distances come from
@@ -388,8 +393,7 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
   // With the slots in cell order (the simulation sorts them before a build), each type's list is in slot
   // order too: a same-type candidate run is then cut to the slots above i before the scan, not after it (half
   // the distances; index_in_type[i] is i's place in its type's list).
-  bool slot_ordered = true;
-  for (size_t k = 0; k < n && slot_ordered; ++k) slot_ordered = grid_.sorted[k] == k;
+  const bool slot_ordered = slots_in_cell_order();
   std::vector<uint32_t> index_in_type(slot_ordered ? n : 0);
   {
     std::vector<std::vector<uint32_t>> fill(nt);

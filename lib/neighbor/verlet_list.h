@@ -96,6 +96,8 @@ class VerletList {
   };
   int cells_per_side(double box, size_t n, double range) const;
   std::vector<size_t> count_per_type(const SphereCoords& s) const;
+  // The grid's cell order is the slots' own (the simulation sorted them with spatial_order()).
+  bool slots_in_cell_order() const;
   // The smallest list range when the scene's ranges call for size classes, else 0.
   double size_class_range(const std::vector<size_t>& per_type) const;
   void build_by_class(const SphereCoords& s, double box, ThreadPool* pool, const std::vector<size_t>& per_type);
