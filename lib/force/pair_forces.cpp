@@ -18,6 +18,7 @@ void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kapp
   scale_ = scale;
   compute_energy_ = compute_energy;
   threads_.assign(threads, ThreadState());
+  claims_.reset(new Claim[threads]);
   reach_stamp_ = 0;  // the new thread states know no reach
   set_coefficients(std::move(coeff));
 }
@@ -76,6 +77,15 @@ void PairForces::balance(const VerletList& list, int nthreads) {
 }
 
 namespace {
+
+constexpr uint32_t kNoBlock = UINT32_MAX;
+// Chunks per thread: a thread that finishes first waits at most for one chunk of the other's (1/64 of the
+// pairs on two threads); each costs one claim and one kernel call.
+constexpr size_t kChunksPerThread = 32;
+constexpr size_t kLeastChunkSpheres = 64;
+
+uint64_t pack(uint64_t front, uint64_t back) { return front << 32 | back; }
+
 // fn(piece, from, to) for each piece of the list that holds spheres of [lo, hi), with [from, to) their overlap.
 template <class Fn>
 void for_each_piece(const VerletList& list, size_t lo, size_t hi, Fn&& fn) {
@@ -108,6 +118,57 @@ void blocks_reached(const VerletList& list, size_t lo, size_t hi, size_t n, std:
 }
 }  // namespace
 
+uint64_t PairForces::stolen_chunks() const {
+  uint64_t n = 0;
+  for (const ThreadState& ts : threads_) n += ts.stolen;
+  return n;
+}
+
+long PairForces::take_front(int t) {
+  std::atomic<uint64_t>& range = claims_[t].range;
+  uint64_t s = range.load(std::memory_order_relaxed);
+  while ((s >> 32) < (s & 0xFFFFFFFFu))
+    if (range.compare_exchange_weak(s, s + (uint64_t{1} << 32), std::memory_order_relaxed)) return static_cast<long>(s >> 32);
+  return -1;
+}
+
+long PairForces::take_back(int t) {
+  std::atomic<uint64_t>& range = claims_[t].range;
+  uint64_t s = range.load(std::memory_order_relaxed);
+  while ((s >> 32) < (s & 0xFFFFFFFFu))
+    if (range.compare_exchange_weak(s, s - 1, std::memory_order_relaxed)) return static_cast<long>((s & 0xFFFFFFFFu) - 1);
+  return -1;
+}
+
+void PairForces::run_stolen_chunk(const PairKernelArgs& args, const VerletList& list, PairRangeKernel kernel, int t,
+                                  size_t lo, size_t hi) {
+  constexpr int kShift = PairKernelState::kSpillBlockShift;
+  if (lo >= hi) return;  // a thread with (almost) no spheres has empty chunks
+  ThreadState& ts = threads_[t];
+  // The blocks of the chunk's own slots and of every slot its pairs reach, each once in the steal spill.
+  auto mark = [&ts](size_t block) {
+    if (ts.steal_at[block] != kNoBlock) return;
+    ts.steal_at[block] = static_cast<uint32_t>(ts.steal_blocks.size() * PairKernelState::kSpillBlock);
+    ts.steal_blocks.push_back(static_cast<uint32_t>(block));
+  };
+  for (size_t b = lo >> kShift; b <= (hi - 1) >> kShift; ++b) mark(b);
+  for_each_piece(list, lo, hi, [&](const VerletList::Piece& p, size_t from, size_t to) {
+    for (uint32_t k = list.offsets()[from]; k < list.offsets()[to]; ++k) mark(p.nbr[k - p.base] >> kShift);
+  });
+  ts.steal_spill.resize(3 * ts.steal_blocks.size() * PairKernelState::kSpillBlock, 0);
+  ts.k.own_lo = ts.k.own_hi = 0;
+  ts.k.spill = ts.steal_spill.data();
+  ts.k.spill_at = ts.steal_at.data();
+  for_each_piece(list, lo, hi, [&](const VerletList::Piece& p, size_t from, size_t to) {
+    PairKernelArgs piece_args = args;
+    piece_args.nbr = p.nbr;
+    piece_args.nbr_base = p.base;
+    kernel(piece_args, from, to, ts.k);
+  });
+  ts.entries += list.offsets()[hi] - list.offsets()[lo];
+  ++ts.stolen;
+}
+
 void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPool& pool, PairOutputs& out) {
   const size_t n = in.coords.count;
   const int nthreads = pool.size();
@@ -139,6 +200,12 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
 
   const bool cleared = in.forces_zero && out.f.size() == 3 * n;
   out.f.resize(3 * n);  // each thread clears its own share, unless the caller did
+  // Work stealing: a thread that has finished its chunks takes the others' last ones, so that a thread slowed
+  // for a moment (the host's other work, an interrupt) does not leave the rest waiting; the measured-rate
+  // split keeps the steals to the end of the loop. Not at a build, whose step finds the chunks.
+  const bool steal = reach_known && nthreads > 1;
+  for (int t = 0; t < nthreads; ++t)
+    claims_[t].range.store(steal ? pack(0, threads_[t].chunks.size() - 1) : 0, std::memory_order_relaxed);
   pool.run([&](int t) {
     const auto started = std::chrono::steady_clock::now();
     ThreadState& ts = threads_[t];
@@ -147,29 +214,54 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
       blocks_reached(list, lo, hi, n, ts.spill_blocks, ts.spill_at);
       ts.longest = 0;
       for (size_t i = lo; i < hi; ++i) ts.longest = std::max<size_t>(ts.longest, offsets[i + 1] - offsets[i]);
+      const size_t parts = std::max<size_t>(1, std::min(kChunksPerThread, (hi - lo) / kLeastChunkSpheres));
+      ts.chunks.assign(1, lo);
+      for (size_t c = 1; c < parts; ++c)  // by list entries, as the split between threads
+        ts.chunks.push_back(static_cast<size_t>(std::lower_bound(offsets + ts.chunks.back(), offsets + hi,
+                                                                 offsets[lo] + (offsets[hi] - offsets[lo]) * c / parts) - offsets));
+      ts.chunks.push_back(hi);
+      ts.steal_at.assign((n >> PairKernelState::kSpillBlockShift) + 1, kNoBlock);
     }
+    for (const uint32_t b : ts.steal_blocks) ts.steal_at[b] = kNoBlock;  // the last step's, already added
+    ts.steal_blocks.clear();
+    ts.steal_spill.clear();
     if (!cleared) std::fill(out.f.begin() + 3 * lo, out.f.begin() + 3 * hi, int64_t{0});
     const size_t need = 3 * ts.spill_blocks.size() * PairKernelState::kSpillBlock;
     // The reach changes a little at every rebuild: room for an eighth more, so that the buffer is not
     // reallocated (and the allocator's heap fragmented) each time it grows by a block.
     if (ts.spill.capacity() < need) ts.spill.reserve(need + need / 8);
     ts.spill.assign(need, 0);
-    ts.scratch.prepare(ts.k, out.f.data(), ts.longest);
-    ts.k.own_lo = lo;
-    ts.k.own_hi = hi;
-    ts.k.spill = need > 0 ? ts.spill.data() : nullptr;
-    ts.k.spill_at = ts.spill_at.data();
+    ts.scratch.prepare(ts.k, out.f.data(), steal ? longest_ : ts.longest);
     ts.min_r2.assign(static_cast<size_t>(ntypes_) * ntypes_, std::numeric_limits<double>::infinity());
     ts.k.min_r2 = ts.min_r2.data();
-    for_each_piece(list, lo, hi, [&](const VerletList::Piece& p, size_t from, size_t to) {
-      PairKernelArgs piece_args = args;
-      piece_args.nbr = p.nbr;
-      piece_args.nbr_base = p.base;
-      kernel(piece_args, from, to, ts.k);
-    });
-    ts.entries += offsets[hi] - offsets[lo];
+    auto run_own = [&](size_t from_slot, size_t to_slot) {
+      ts.k.own_lo = lo;
+      ts.k.own_hi = hi;
+      ts.k.spill = need > 0 ? ts.spill.data() : nullptr;
+      ts.k.spill_at = ts.spill_at.data();
+      for_each_piece(list, from_slot, to_slot, [&](const VerletList::Piece& p, size_t from, size_t to) {
+        PairKernelArgs piece_args = args;
+        piece_args.nbr = p.nbr;
+        piece_args.nbr_base = p.base;
+        kernel(piece_args, from, to, ts.k);
+      });
+      ts.entries += offsets[to_slot] - offsets[from_slot];
+    };
+    if (!steal) {
+      run_own(lo, hi);
+    } else {
+      for (long c; (c = take_front(t)) >= 0;) run_own(ts.chunks[c], ts.chunks[c + 1]);
+      // The steal spill stays below an eighth of the slots (the memory budget at 10^6 spheres).
+      for (int u = (t + 1) % nthreads; u != t; u = (u + 1) % nthreads)
+        for (long c; ts.steal_blocks.size() * PairKernelState::kSpillBlock < n / 8 && (c = take_back(u)) >= 0;)
+          run_stolen_chunk(args, list, kernel, t, threads_[u].chunks[c], threads_[u].chunks[c + 1]);
+    }
     ts.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   });
+  if (!reach_known) {
+    longest_ = 0;
+    for (const ThreadState& ts : threads_) longest_ = std::max(longest_, ts.longest);
+  }
   reach_stamp_ = list.build_stamp();
   reach_threads_ = nthreads;
 
@@ -217,14 +309,17 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   pool.run([&](int t) {
     const auto [lo, hi] = pool.range(n, t);
     int64_t* f = out.f.data();
-    for (int u = 0; u < nthreads; ++u) {
-      const ThreadState& ts = threads_[u];
-      for (const uint32_t b : ts.spill_blocks) {
+    auto add = [&](const std::vector<uint32_t>& blocks, const std::vector<uint32_t>& at, const std::vector<int64_t>& spill) {
+      for (const uint32_t b : blocks) {
         const size_t first = size_t{b} << PairKernelState::kSpillBlockShift;
-        const int64_t* g = ts.spill.data() + 3 * size_t{ts.spill_at[b]};
+        const int64_t* g = spill.data() + 3 * size_t{at[b]};
         const size_t from = std::max(lo, first), to = std::min(hi, std::min(n, first + PairKernelState::kSpillBlock));
         for (size_t k = 3 * from; k < 3 * to; ++k) f[k] += g[k - 3 * first];
       }
+    };
+    for (const ThreadState& ts : threads_) {
+      add(ts.spill_blocks, ts.spill_at, ts.spill);
+      add(ts.steal_blocks, ts.steal_at, ts.steal_spill);
     }
   });
 }

@@ -5,7 +5,9 @@
 // result is the same bit for bit for any thread count.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "force/fixed_point.h"
@@ -63,6 +65,8 @@ class PairForces {
   // shares tuned from measured pair rates (tests: any split must give the same bits).
   void fix_shares(std::vector<double> share);
   const std::vector<size_t>& thread_bounds() const { return bounds_; }  // thread t: spheres [t], [t + 1]
+  // Chunks of pairs that a thread took from another's share when it had finished its own, since configure().
+  uint64_t stolen_chunks() const;
 
  private:
   struct ThreadState {
@@ -78,7 +82,27 @@ class PairForces {
     PairKernelState k;
     double busy_seconds = 0.0;  // in the pair loop since the last build, and the list entries it went through
     uint64_t entries = 0;
+    // The thread's spheres in chunks of about equal pair counts, [chunks[c], chunks[c + 1]): the thread takes
+    // them from the front, a thread that has finished its own from the back (claims_).
+    std::vector<size_t> chunks;
+    // The sums of the chunks this thread took from others (their owner writes the same slots directly
+    // meanwhile): every one in the steal spill, by blocks as in spill; steal_at is kNoBlock where no block.
+    std::vector<int64_t> steal_spill;
+    std::vector<uint32_t> steal_blocks, steal_at;
+    uint64_t stolen = 0;  // chunks taken from others, in all
   };
+  // Thread t's untaken chunks [front, back), packed front << 32 | back, on a cache line of its own.
+  struct alignas(64) Claim {
+    std::atomic<uint64_t> range{0};
+  };
+  // Its own next chunk from the front, or another's last from the back; -1 when none is left.
+  long take_front(int t);
+  long take_back(int t);
+  // Thread t runs the pairs of spheres [lo, hi), a chunk of another thread's, into its steal spill.
+  void run_stolen_chunk(const PairKernelArgs& args, const VerletList& list, PairRangeKernel kernel, int t, size_t lo,
+                        size_t hi);
+  std::unique_ptr<Claim[]> claims_;
+  size_t longest_ = 0;  // the longest list of one sphere, over all threads (the batch room a stolen chunk needs)
   // At each build: the threads' shares of the pairs from the rates (entries per second) they reached since the
   // last, so that they finish together. The thread that writes the spill, or whose spheres' lines the other
   // core last held, is slower per pair; equal pair counts left the other waiting (32000 spheres, 2 threads:

@@ -38,7 +38,8 @@ struct PairKernelState {
   // Interleaved integer force sums. The thread's own slots [own_lo, own_hi) (its spheres i: no other thread
   // writes there) go straight to f[3 s]; the few outside that its pairs reach go to spill, by blocks of
   // kSpillBlock slots: slot s at spill[3 (spill_at[s / kSpillBlock] + s % kSpillBlock)]. spill is nullptr when
-  // the pairs reach no slot outside.
+  // the pairs reach no slot outside. For pairs taken from another thread's share the own range is empty: the
+  // sums of i go to the spill as well.
   static constexpr int kSpillBlockShift = 8;
   static constexpr size_t kSpillBlock = size_t{1} << kSpillBlockShift;
   int64_t* f = nullptr;

@@ -335,7 +335,6 @@ inline double smallest(const double* __restrict r2, size_t m, double start) {
 template <int N, bool kNoise, bool kOneType, bool kEnergy, bool kSpill>
 void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, size_t nr, const BatchCounts& counts,
                 fpk::PairKernelState& ts) {
-  int64_t* f = ts.f;  // sphere i is always the thread's own
   double* min_r2 = ts.min_r2;
   // The reductions over the whole batch in passes that vectorise; the force sums below are scattered.
   ts.virial += exact_sum(b.qw, m);
@@ -367,7 +366,7 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, size_t n
   }
   uint64_t ex = 0, ey = 0, ez = 0;  // the running sums where the previous run ended
   for (size_t r = 0; r < nr; ++r) {
-    int64_t* fi = f + 3 * size_t{b.run_i[r]};
+    int64_t* fi = sums_of<kSpill>(ts, b.run_i[r]);  // i is the thread's own, unless it took others' pairs
     const size_t last = b.run_end[r] - 1;
     const uint64_t nx = static_cast<uint64_t>(b.qx[last]), ny = static_cast<uint64_t>(b.qy[last]),
                    nz = static_cast<uint64_t>(b.qz[last]);

@@ -97,6 +97,34 @@ TEST(PairForces, AnySplitOfThePairsBetweenThreadsGivesTheSameBits) {
   }
 }
 
+// A thread that has finished its share takes chunks of the other's: whoever sums a pair, the bits are those of
+// one thread. The skewed split makes the second thread finish long before the first, step after step.
+TEST(PairForces, PairsTakenFromAnotherThreadsShareGiveTheSameBits) {
+  const Cloud c = cloud(343);
+  const FixedPointScale scale = FixedPointScale::make(1.0, 1.0);
+  VerletList list;
+  list.configure({2.0, 2.0, 2.0, 2.0}, 2, 0.3);
+  const SphereCoords coords{c.x.data(), c.y.data(), c.z.data(), c.body.data(), c.type.data(), c.x.size(), nullptr};
+  ThreadPool one_pool(1), two_pool(2);
+  list.build(coords, c.box, &two_pool);
+  PairForces one, two;
+  one.configure(coefficients(1.0), 2, 4.5, 1.0, 0.005, scale, true, 1);
+  two.configure(coefficients(1.0), 2, 4.5, 1.0, 0.005, scale, true, 2);
+  two.fix_shares({0.95, 0.05});
+  for (uint64_t step = 1; step <= 2000 && (step < 3 || two.stolen_chunks() == 0); ++step) {
+    PairInputs in{coords, nullptr, nullptr, nullptr, c.v.data(), c.v.data(), c.v.data(), false, c.box, step, 11};
+    PairOutputs expected, out;
+    one.compute(in, list, one_pool, expected);
+    two.compute(in, list, two_pool, out);
+    ASSERT_EQ(out.f, expected.f) << "step " << step;
+    ASSERT_TRUE(out.virial == expected.virial) << "step " << step;
+    ASSERT_TRUE(out.energy == expected.energy) << "step " << step;
+    ASSERT_EQ(out.min_r2, expected.min_r2) << "step " << step;
+  }
+  EXPECT_GT(two.stolen_chunks(), 0u);
+  EXPECT_EQ(one.stolen_chunks(), 0u);
+}
+
 TEST(PairForces, SharesThatAreNotPositiveOrDoNotMatchTheThreadsAreRefused) {
   PairForces pf;
   pf.configure(coefficients(1.0), 2, 4.5, 1.0, 0.005, FixedPointScale::make(1.0, 1.0), false, 2);
