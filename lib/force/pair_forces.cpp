@@ -18,7 +18,7 @@ void PairForces::configure(std::vector<PairCoeff> coeff, int ntypes, double kapp
   scale_ = scale;
   compute_energy_ = compute_energy;
   threads_.assign(threads, ThreadState());
-  claims_.reset(new Claim[threads]);
+  claims_.reset(new ChunkClaim[threads]);
   reach_stamp_ = 0;  // the new thread states know no reach
   set_coefficients(std::move(coeff));
 }
@@ -84,8 +84,6 @@ constexpr uint32_t kNoBlock = UINT32_MAX;
 constexpr size_t kChunksPerThread = 32;
 constexpr size_t kLeastChunkSpheres = 64;
 
-uint64_t pack(uint64_t front, uint64_t back) { return front << 32 | back; }
-
 // fn(piece, from, to) for each piece of the list that holds spheres of [lo, hi), with [from, to) their overlap.
 template <class Fn>
 void for_each_piece(const VerletList& list, size_t lo, size_t hi, Fn&& fn) {
@@ -122,22 +120,6 @@ uint64_t PairForces::stolen_chunks() const {
   uint64_t n = 0;
   for (const ThreadState& ts : threads_) n += ts.stolen;
   return n;
-}
-
-long PairForces::take_front(int t) {
-  std::atomic<uint64_t>& range = claims_[t].range;
-  uint64_t s = range.load(std::memory_order_relaxed);
-  while ((s >> 32) < (s & 0xFFFFFFFFu))
-    if (range.compare_exchange_weak(s, s + (uint64_t{1} << 32), std::memory_order_relaxed)) return static_cast<long>(s >> 32);
-  return -1;
-}
-
-long PairForces::take_back(int t) {
-  std::atomic<uint64_t>& range = claims_[t].range;
-  uint64_t s = range.load(std::memory_order_relaxed);
-  while ((s >> 32) < (s & 0xFFFFFFFFu))
-    if (range.compare_exchange_weak(s, s - 1, std::memory_order_relaxed)) return static_cast<long>((s & 0xFFFFFFFFu) - 1);
-  return -1;
 }
 
 void PairForces::run_stolen_chunk(const PairKernelArgs& args, const VerletList& list, PairRangeKernel kernel, int t,
@@ -205,7 +187,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   // split keeps the steals to the end of the loop. Not at a build, whose step finds the chunks.
   const bool steal = reach_known && nthreads > 1;
   for (int t = 0; t < nthreads; ++t)
-    claims_[t].range.store(steal ? pack(0, threads_[t].chunks.size() - 1) : 0, std::memory_order_relaxed);
+    claims_[t].reset(steal ? static_cast<uint32_t>(threads_[t].chunks.size() - 1) : 0);
   pool.run([&](int t) {
     const auto started = std::chrono::steady_clock::now();
     ThreadState& ts = threads_[t];
@@ -250,10 +232,10 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
     if (!steal) {
       run_own(lo, hi);
     } else {
-      for (long c; (c = take_front(t)) >= 0;) run_own(ts.chunks[c], ts.chunks[c + 1]);
+      for (long c; (c = claims_[t].take_front()) >= 0;) run_own(ts.chunks[c], ts.chunks[c + 1]);
       // The steal spill stays below an eighth of the slots (the memory budget at 10^6 spheres).
       for (int u = (t + 1) % nthreads; u != t; u = (u + 1) % nthreads)
-        for (long c; ts.steal_blocks.size() * PairKernelState::kSpillBlock < n / 8 && (c = take_back(u)) >= 0;)
+        for (long c; ts.steal_blocks.size() * PairKernelState::kSpillBlock < n / 8 && (c = claims_[u].take_back()) >= 0;)
           run_stolen_chunk(args, list, kernel, t, threads_[u].chunks[c], threads_[u].chunks[c + 1]);
     }
     ts.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

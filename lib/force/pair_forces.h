@@ -5,7 +5,6 @@
 // result is the same bit for bit for any thread count.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -15,6 +14,7 @@
 #include "force/pair_law.h"
 #include "io/error.h"
 #include "neighbor/verlet_list.h"
+#include "parallel/chunk_claim.h"
 #include "parallel/thread_pool.h"
 
 namespace fpk {
@@ -91,17 +91,10 @@ class PairForces {
     std::vector<uint32_t> steal_blocks, steal_at;
     uint64_t stolen = 0;  // chunks taken from others, in all
   };
-  // Thread t's untaken chunks [front, back), packed front << 32 | back, on a cache line of its own.
-  struct alignas(64) Claim {
-    std::atomic<uint64_t> range{0};
-  };
-  // Its own next chunk from the front, or another's last from the back; -1 when none is left.
-  long take_front(int t);
-  long take_back(int t);
   // Thread t runs the pairs of spheres [lo, hi), a chunk of another thread's, into its steal spill.
   void run_stolen_chunk(const PairKernelArgs& args, const VerletList& list, PairRangeKernel kernel, int t, size_t lo,
                         size_t hi);
-  std::unique_ptr<Claim[]> claims_;
+  std::unique_ptr<ChunkClaim[]> claims_;  // thread t's untaken chunks
   size_t longest_ = 0;  // the longest list of one sphere, over all threads (the batch room a stolen chunk needs)
   // At each build: the threads' shares of the pairs from the rates (entries per second) they reached since the
   // last, so that they finish together. The thread that writes the spill, or whose spheres' lines the other

@@ -81,12 +81,12 @@ double sum_over_ranges(size_t nb, double unit, ThreadPool* pool, const AddRange&
     return total.value();
   }
   const int parts = pool->size();
-  std::vector<ExactSum> partial(parts, ExactSum(unit));
-  pool->run([&](int t) {
-    const auto [lo, hi] = pool->range(nb, t);
-    add_range(lo, hi, partial[t]);
-  });
-  for (const ExactSum& p : partial) total.add(p);
+  struct alignas(64) Partial {  // a line each: the threads add to them chunk by chunk
+    ExactSum sum;
+  };
+  std::vector<Partial> partial(parts, Partial{ExactSum(unit)});
+  pool->run_chunks(nb, [&](size_t lo, size_t hi, int t) { add_range(lo, hi, partial[t].sum); });
+  for (const Partial& p : partial) total.add(p.sum);
   return total.value();
 }
 
@@ -194,7 +194,7 @@ void points_kick_drift(System& s, const PointBodies& b, bool with_kick, double k
     for (size_t k = 0; k < inv_mass.size(); ++k) flow_over_mass[k] = d.flow * inv_mass[k];
     std::atomic<bool> nonfinite{false};
     const bool clear = with_kick && b.forces_cleared;
-    parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
+    parallel_chunks(pool, b.count, [&](size_t lo, size_t hi, int) {
       if (!kick_drift_points(point_arrays(s, b, with_kick, lo, hi), kick, d.grow, d.shrink, flow_over_mass.data(),
                              d.wrap, clear))
         nonfinite.store(true);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "force/fixed_point.h"
 #include "io/error.h"
@@ -16,6 +17,13 @@ namespace {
 // Thread t's slots in the passes over all spheres (ThreadPool::range), all of them without a pool.
 inline std::pair<size_t, size_t> slots_of_thread(const ThreadPool* pool, size_t n, int t) {
   return pool ? pool->range(n, t) : std::pair<size_t, size_t>{0, n};
+}
+
+// part(t) for each thread t of the pool (part(0) alone without one).
+template <class Part>
+void run_on_threads(ThreadPool* pool, const Part& part) {
+  if (pool && pool->size() > 1) pool->run(part);
+  else part(0);
 }
 
 // Wrapped fractional positions of all spheres, on the pool's threads; returns the first slot whose position is
@@ -35,8 +43,7 @@ size_t wrap_all(const SphereCoords& s, double inv_box, double* fx, double* fy, d
         break;
       }
   };
-  if (pool && parts > 1) pool->run(part);
-  else part(0);
+  run_on_threads(pool, part);
   for (size_t b : first_bad)
     if (b < n) return b;
   return n;
@@ -129,11 +136,7 @@ double VerletList::size_class_range(const std::vector<size_t>& per_type) const {
   return ntypes_ > 1 && max_range > 1.5 * min_range ? min_range : 0.0;
 }
 
-bool VerletList::slots_in_cell_order() const {
-  for (size_t k = 0; k < grid_.sorted.size(); ++k)
-    if (grid_.sorted[k] != k) return false;
-  return true;
-}
+bool VerletList::slots_in_cell_order() const { return grid_.in_slot_order; }
 
 void VerletList::configure(std::vector<double> cut, int ntypes, double skin) {
   ntypes_ = ntypes;
@@ -159,24 +162,77 @@ int VerletList::cells_per_side(double box, size_t n, double range) const {
 }
 
 namespace {
-// Counting sort of the slots by cell, stable: cell c's slots are sorted[head[c] .. head[c + 1]).
+// Counting sort of the slots by cell, stable: cell c's slots are sorted[head[c] .. head[c + 1]). On several
+// threads each counts and places its own slots, after the lower threads' in each cell (the same order), unless
+// the cells outnumber the slots (a sparse box: per-thread counts would cost more than they save).
 void sort_by_cell(const std::vector<uint32_t>& cell_of, size_t ncell, std::vector<uint32_t>& head,
-                  std::vector<uint32_t>& sorted) {
+                  std::vector<uint32_t>& sorted, ThreadPool* pool) {
   const size_t n = cell_of.size();
+  const int parts = pool ? pool->size() : 1;
   head.assign(ncell + 1, 0);
-  for (size_t i = 0; i < n; ++i) ++head[cell_of[i] + 1];
-  for (size_t c = 0; c < ncell; ++c) head[c + 1] += head[c];
-  std::vector<uint32_t> fill(head.begin(), head.end() - 1);
   sorted.resize(n);
-  for (size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
+  if (parts == 1 || ncell > n) {
+    for (size_t i = 0; i < n; ++i) ++head[cell_of[i] + 1];
+    for (size_t c = 0; c < ncell; ++c) head[c + 1] += head[c];
+    std::vector<uint32_t> fill(head.begin(), head.end() - 1);
+    for (size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
+    return;
+  }
+  std::vector<std::vector<uint32_t>> next(parts);  // per thread and cell: its count, then where its next goes
+  run_on_threads(pool, [&](int t) {
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
+    next[t].assign(ncell, 0);
+    for (size_t i = lo; i < hi; ++i) ++next[t][cell_of[i]];
+  });
+  uint32_t placed = 0;
+  for (size_t c = 0; c < ncell; ++c) {
+    head[c] = placed;
+    for (std::vector<uint32_t>& at : next) placed += std::exchange(at[c], placed);
+  }
+  head[ncell] = placed;
+  run_on_threads(pool, [&](int t) {
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
+    for (size_t i = lo; i < hi; ++i) sorted[next[t][cell_of[i]]++] = static_cast<uint32_t>(i);
+  });
 }
 }  // namespace
 
-void VerletList::fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const {
+void VerletList::fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g,
+                           ThreadPool* pool) const {
   const int cells = g.side;
+  const size_t ncell = static_cast<size_t>(cells) * cells * cells;
   g.cell_of.resize(n);
-  for (size_t i = 0; i < n; ++i) g.cell_of[i] = cell_index(fx[i], fy[i], fz[i], cells);
-  sort_by_cell(g.cell_of, static_cast<size_t>(cells) * cells * cells, g.head, g.sorted);
+  const int parts = pool ? pool->size() : 1;
+  std::vector<char> ordered(parts, 1);
+  run_on_threads(pool, [&](int t) {
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
+    for (size_t i = lo; i < hi; ++i) g.cell_of[i] = cell_index(fx[i], fy[i], fz[i], cells);
+    for (size_t i = lo + 1; i < hi && ordered[t]; ++i) ordered[t] = g.cell_of[i - 1] <= g.cell_of[i];
+  });
+  bool in_order = n > 0;
+  for (int t = 0; t < parts; ++t) {
+    const size_t lo = slots_of_thread(pool, n, t).first;
+    in_order = in_order && ordered[t] && (lo == 0 || lo >= n || g.cell_of[lo - 1] <= g.cell_of[lo]);
+  }
+  g.in_slot_order = in_order;
+  if (!in_order) {
+    sort_by_cell(g.cell_of, ncell, g.head, g.sorted, pool);
+    return;
+  }
+  // The simulation sorts the slots by cell just before a build: then cell c's slots start at the first slot
+  // of a cell >= c, and every head is written once, by the thread whose slots cross it (the one-thread
+  // counting sort was a tenth of a two-thread rebuild at 32000 spheres).
+  g.head.resize(ncell + 1);
+  g.sorted.resize(n);
+  run_on_threads(pool, [&](int t) {
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
+    for (size_t i = lo; i < hi; ++i) {
+      g.sorted[i] = static_cast<uint32_t>(i);
+      for (size_t c = i == 0 ? 0 : g.cell_of[i - 1] + size_t{1}; c <= g.cell_of[i]; ++c) g.head[c] = static_cast<uint32_t>(i);
+    }
+    if (lo < hi && hi == n)
+      for (size_t c = g.cell_of[n - 1] + size_t{1}; c <= ncell; ++c) g.head[c] = static_cast<uint32_t>(n);
+  });
 }
 
 void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order,
@@ -208,8 +264,7 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
       }
     }
   };
-  if (pool && parts > 1) pool->run(part);
-  else part(0);
+  run_on_threads(pool, part);
   order.resize(n);
   for (size_t bad : first_bad)
     if (bad < n) {
@@ -217,7 +272,7 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
       return;
     }
   std::vector<uint32_t> head;
-  sort_by_cell(cell_of, static_cast<size_t>(cells) * cells * cells, head, order);
+  sort_by_cell(cell_of, static_cast<size_t>(cells) * cells * cells, head, order, pool);
 }
 
 void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
@@ -240,7 +295,8 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   const bool by_class = class_range > 0.0;
   if (builds_ == 1) reserve_for_uniform_density(per_type, box, pool ? pool->size() : 1);
   grid_.side = cells_per_side(box, n, by_class ? class_range : max_cut_ + skin_);
-  if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_);
+  grid_.in_slot_order = false;
+  if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_, pool);
   const int cells = grid_.side;
   by_class_ = by_class && cells > 0;
   cell_ordered_ = false;
@@ -331,8 +387,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
     }
     part_used_[t] = used;
   };
-  if (pool) pool->run(build_part);
-  else build_part(0);
+  run_on_threads(pool, build_part);
   // A sphere's neighbours all sit in the 27 cells around it (cells at least one list range wide): when 27 x
   // the fullest cell is below the limit, no sphere can reach it and the exact count is skipped.
   uint32_t fullest = 0;
@@ -360,7 +415,7 @@ void VerletList::join_parts(size_t n, int parts, const SphereCoords& s, bool deg
     if (t == 0) return;
     for (size_t i = piece_first_[t]; i < piece_first_[t + 1]; ++i) offsets_[i + 1] += static_cast<uint32_t>(base[t]);
   };
-  if (pool && parts > 1) pool->run(make_global);
+  run_on_threads(pool, make_global);
   if (degrees_bounded) return;
 
   std::vector<uint32_t> degree(n, 0);
@@ -511,8 +566,7 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
     }
     part_used_[t] = used;
   };
-  if (pool) pool->run(build_part);
-  else build_part(0);
+  run_on_threads(pool, build_part);
   join_parts(n, parts, s, false, pool);
 }
 
@@ -579,12 +633,12 @@ bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* po
     max_ds2 = range_max(0, n);
   } else {
     const int parts = pool->size();
-    std::vector<double> part_max(parts, 0.0);
-    pool->run([&](int t) {
-      const auto [lo, hi] = pool->range(n, t);
-      part_max[t] = range_max(lo, hi);
-    });
-    for (double m : part_max) max_ds2 = m > max_ds2 ? m : max_ds2;
+    struct alignas(64) PartMax {  // a line each: the threads update them chunk by chunk
+      double value = 0.0;
+    };
+    std::vector<PartMax> part_max(parts);
+    pool->run_chunks(n, [&](size_t lo, size_t hi, int t) { part_max[t].value = std::max(part_max[t].value, range_max(lo, hi)); });
+    for (const PartMax& m : part_max) max_ds2 = m.value > max_ds2 ? m.value : max_ds2;
   }
   const double delta = ref_box_ * std::sqrt(max_ds2);
   const double shrink = std::max(0.0, ref_box_ / box - 1.0);

@@ -93,6 +93,7 @@ class VerletList {
     int side = 0;                        // cells per box side; 0: too few cells, all pairs are candidates
     std::vector<uint32_t> head, sorted;  // slots of cell c: sorted[head[c] .. head[c+1])
     std::vector<uint32_t> cell_of;
+    bool in_slot_order = false;          // sorted[k] == k: the slots were already in cell order
   };
   int cells_per_side(double box, size_t n, double range) const;
   std::vector<size_t> count_per_type(const SphereCoords& s) const;
@@ -105,7 +106,7 @@ class VerletList {
   void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
   void reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts);
   void size_pieces(size_t n, int parts, ThreadPool* pool);
-  void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g) const;
+  void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g, ThreadPool* pool) const;
   bool needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, double next_allowed,
                               ThreadPool* pool) const;
 

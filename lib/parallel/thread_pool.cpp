@@ -22,7 +22,7 @@ constexpr int kSpinRounds = 20000;
 
 }  // namespace
 
-ThreadPool::ThreadPool(int threads) {
+ThreadPool::ThreadPool(int threads) : claims_(new ChunkClaim[threads > 1 ? threads : 1]) {
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
 }
 
@@ -58,6 +58,25 @@ void ThreadPool::run(const std::function<void(int)>& task) {
     else std::this_thread::yield();
   }
   task_ = nullptr;
+}
+
+void ThreadPool::run_chunks(size_t n, const std::function<void(size_t, size_t, int)>& fn) {
+  const int parts = size();
+  if (parts == 1) {
+    if (n > 0) fn(0, n, 0);
+    return;
+  }
+  for (int t = 0; t < parts; ++t) claims_[t].reset(kChunks);
+  run([&](int t) {
+    auto run_chunk = [&](int owner, long c) {
+      const auto [lo, hi] = range(n, owner);
+      const size_t from = lo + (hi - lo) * c / kChunks, to = lo + (hi - lo) * (c + 1) / kChunks;
+      if (from < to) fn(from, to, t);
+    };
+    for (long c; (c = claims_[t].take_front()) >= 0;) run_chunk(t, c);
+    for (int u = (t + 1) % parts; u != t; u = (u + 1) % parts)
+      for (long c; (c = claims_[u].take_back()) >= 0;) run_chunk(u, c);
+  });
 }
 
 void ThreadPool::worker_loop(int index) {

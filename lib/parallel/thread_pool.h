@@ -12,10 +12,13 @@
 #include <atomic>
 #include <condition_variable>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <utility>
 #include <vector>
+
+#include "parallel/chunk_claim.h"
 
 namespace fpk {
 
@@ -46,6 +49,12 @@ class ThreadPool {
   // bounds[0] = 0 <= bounds[1] <= ... <= bounds[size()] = n, one range per thread; called between run()s.
   void prefer_split(const std::vector<size_t>& bounds) { preferred_ = bounds; }
 
+  // fn(lo, hi, t) on thread t for non-empty chunks that cover [0, n) once: each thread's range(n, t) in kChunks
+  // chunks, its own taken from the front, the others' from the back once its own are done (chunk_claim.h). For
+  // passes over independent elements whose per-thread results are exact (integer sums, maxima, flags).
+  void run_chunks(size_t n, const std::function<void(size_t, size_t, int)>& fn);
+  static constexpr uint32_t kChunks = 16;
+
  private:
   void worker_loop(int index);
 
@@ -58,6 +67,7 @@ class ThreadPool {
   std::atomic<int> sleepers_{0};
   std::atomic<bool> stop_{false};
   std::vector<size_t> preferred_;
+  std::unique_ptr<ChunkClaim[]> claims_;
 };
 
 // fn(lo, hi) on each thread's ThreadPool::range of [0, n) (all of [0, n) without a pool). The same ranges call
@@ -72,6 +82,14 @@ void parallel_ranges(ThreadPool* pool, size_t n, const F& fn) {
     const std::pair<size_t, size_t> r = pool->range(n, t);
     fn(r.first, r.second);
   });
+}
+
+// fn(lo, hi, t) over chunks of [0, n) on the pool's threads, with work stealing (ThreadPool::run_chunks); all of
+// [0, n) on thread 0 without a pool.
+template <class F>
+void parallel_chunks(ThreadPool* pool, size_t n, const F& fn) {
+  if (pool) pool->run_chunks(n, fn);
+  else if (n > 0) fn(size_t{0}, n, 0);
 }
 
 }  // namespace fpk

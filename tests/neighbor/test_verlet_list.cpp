@@ -186,6 +186,33 @@ TEST(VerletList, PiecesOfAParallelBuildReadAsTheOneThreadList) {
   }
 }
 
+// The sort by cell and the cell grid are split between threads (each counts and places its own slots): the
+// order and the list must be those of one thread, for slots in any order and in cell order.
+TEST(VerletList, SortAndGridOnSeveralThreadsMatchOneThread) {
+  const std::vector<double> cut = {1.0, 1.5, 1.5, 1.3};
+  const double box = 11.0;
+  const Cloud c = random_cloud(4000, box, 31);  // 216 cells, fewer than spheres: the per-thread counting sort
+  VerletList one;
+  one.configure(cut, 2, 0.3);
+  std::vector<uint32_t> order_one;
+  one.spatial_order(c.coords(), box, order_one);
+  const Cloud sorted = in_cell_order(c, one, box);
+  for (int threads : {2, 3}) {
+    ThreadPool pool(threads);
+    VerletList many;
+    many.configure(cut, 2, 0.3);
+    std::vector<uint32_t> order_many;
+    many.spatial_order(c.coords(), box, order_many, &pool);
+    EXPECT_EQ(order_many, order_one) << threads << " threads";
+    for (const Cloud* slots : {&c, &sorted}) {
+      one.build(slots->coords(), box);
+      many.build(slots->coords(), box, &pool);
+      EXPECT_EQ(many.offsets(), one.offsets()) << threads << " threads, sorted " << (slots == &sorted);
+      EXPECT_EQ(listed_pairs(many), listed_pairs(one)) << threads << " threads, sorted " << (slots == &sorted);
+    }
+  }
+}
+
 // The pair loop's split of the slots between threads follows their measured speeds and can move far between
 // builds; the pieces are resized for the new split before the build, so the list's memory stays close to its
 // size (a piece grown during the build held two copies), and the list is the same.
