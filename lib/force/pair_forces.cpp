@@ -287,9 +287,9 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   }
   if (nthreads == 1) return;
   // Integer sums: adding the threads' spills into the shared array in any grouping gives the same bits (a
-  // spill holds zeros for the slots of its blocks that are the thread's own).
-  pool.run([&](int t) {
-    const auto [lo, hi] = pool.range(n, t);
+  // spill holds zeros for the slots of its blocks that are the thread's own). With pairs under their lower
+  // slot nearly all of it lands in the last thread's share: its chunks are shared out (run_chunks).
+  pool.run_chunks(n, [&](size_t lo, size_t hi, int) {
     int64_t* f = out.f.data();
     auto add = [&](const std::vector<uint32_t>& blocks, const std::vector<uint32_t>& at, const std::vector<int64_t>& spill) {
       for (const uint32_t b : blocks) {
