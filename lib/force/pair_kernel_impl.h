@@ -330,6 +330,19 @@ inline double smallest(const double* __restrict r2, size_t m, double start) {
   return __builtin_bit_cast(double, best);
 }
 
+// Whether every sphere of the batch's pairs [0, m) is the thread's own: then its sums skip the test per pair
+// of where a slot's sums go (about two thirds of the first thread's batches at 32000 spheres on two, by perf;
+// the rest reach the next thread's first cells or, through the boundary, the last). The runs' i are in order.
+inline bool batch_is_own(const Batch& b, size_t m, size_t nr, const fpk::PairKernelState& ts) {
+  if (nr == 0) return true;
+  uint32_t lo = b.run_i[0], hi = b.run_i[nr - 1];
+  for (size_t q = 0; q < m; ++q) {
+    lo = b.j[q] < lo ? b.j[q] : lo;
+    hi = b.j[q] > hi ? b.j[q] : hi;
+  }
+  return lo >= ts.own_lo && hi < ts.own_hi;
+}
+
 // Integer sums of pairs [0, m) of the batch, runs [0, nr) of them (Batch::run_i); the bad pairs are recorded
 // (the caller reports the first).
 template <int N, bool kNoise, bool kOneType, bool kEnergy, bool kSpill>
@@ -592,7 +605,7 @@ void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::
     if (m >= flush_at || i + 1 == hi) {
       if (kNoise && kNoisePass) batch_noise(a, b, m);
       const BatchCounts counts = batch_forces<N, kNoise, kOneType, kOffsets, kEnergy>(a, b, m);
-      if (ts.spill) batch_sums<N, kNoise, kOneType, kEnergy, true>(a, b, m, nr, counts, ts);
+      if (ts.spill && !batch_is_own(b, m, nr, ts)) batch_sums<N, kNoise, kOneType, kEnergy, true>(a, b, m, nr, counts, ts);
       else batch_sums<N, kNoise, kOneType, kEnergy, false>(a, b, m, nr, counts, ts);
       m = nr = 0;
     }
