@@ -568,21 +568,34 @@ Observables Simulation::observables() const {
   o.time = static_cast<double>(sys_.step) * par_.dt;
   o.box = sys_.box;
   o.volume = sys_.volume();
-  // Sums that do not depend on the order of the bodies: exact kinetic sums (integrate/exact_sum.h), and the
-  // particle volume as count x volume per template.
-  ExactSum trans(par_.kT), rot(par_.kT);
-  if (compact_) {
-    for (size_t j = 0; j < px_.size(); ++j)
-      trans.add(norm2(Vec3(px_[j], py_[j], pz_[j])) / sys_.templates[slot_template_[j]].mass);
-  } else {
-    for (const Body& b : sys_.bodies) {
-      const BodyTemplate& t = sys_.templates[b.templ];
-      trans.add(norm2(b.P) / t.mass);
-      if (t.rotates()) {
+  // Sums that do not depend on the order of the bodies: exact kinetic sums (integrate/exact_sum.h), on the
+  // pool's threads (the guards ask every 10 steps; one thread's pass was 0.5% of a two-thread step at 32000
+  // spheres), and the particle volume as count x volume per template.
+  struct alignas(64) Partial {  // a line each: the threads add to them chunk by chunk
+    ExactSum trans, rot;
+  };
+  std::vector<Partial> partial(pool_ ? pool_->size() : 1, Partial{ExactSum(par_.kT), ExactSum(par_.kT)});
+  parallel_chunks(pool_.get(), compact_ ? px_.size() : sys_.bodies.size(), [&](size_t lo, size_t hi, int t) {
+    ExactSum& trans = partial[t].trans;
+    if (compact_) {
+      for (size_t j = lo; j < hi; ++j)
+        trans.add(norm2(Vec3(px_[j], py_[j], pz_[j])) / sys_.templates[slot_template_[j]].mass);
+      return;
+    }
+    for (size_t i = lo; i < hi; ++i) {
+      const Body& b = sys_.bodies[i];
+      const BodyTemplate& tb = sys_.templates[b.templ];
+      trans.add(norm2(b.P) / tb.mass);
+      if (tb.rotates()) {
         const Vec3 L = body_angular_momentum(b);
-        rot.add(dot(L, angular_velocity(L, t.inertia)));
+        partial[t].rot.add(dot(L, angular_velocity(L, tb.inertia)));
       }
     }
+  });
+  ExactSum trans(par_.kT), rot(par_.kT);
+  for (const Partial& p : partial) {
+    trans.add(p.trans);
+    rot.add(p.rot);
   }
   const int rot_dof = rot_dof_;
   const std::vector<long long>& count = template_count_;

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The cost per sphere-step from 4000 to 10^6 spheres (docs/performance.md, "Cost against N"): spheres4000,
-# spheres32000 and spheres1M timed by fillerpack_scaling in interleaved rounds, on 1 and 2 threads; writes
-# tools/bench/results/<machine>/scaling.md. About 6 minutes on 2 cores; run it on an otherwise idle machine.
-# The one-thread run is pinned to one CPU (taskset, where there is one): the two vCPUs of the machine these
-# results come from differ by 25-30% in speed, and a process moved between them mid-round blurs that round.
+# spheres32000 and spheres1M timed by fillerpack_scaling in interleaved rounds, on 1 and 2 threads; then two
+# threads against one on spheres32000, the one-thread runs pinned to each CPU in turn, in the same rounds
+# (the parallel efficiency). Writes tools/bench/results/<machine>/scaling.md. About 9 minutes on 2 cores; run
+# it on an otherwise idle machine. The one-thread runs are pinned (taskset, where there is one): the two vCPUs
+# of the machine these results come from differ in speed from minute to minute, and a process moved between
+# them mid-round blurs that round.
 #
 # Usage: tools/bench/scaling.sh [--rounds R] [--build DIR] [--out DIR]
 set -euo pipefail
@@ -51,6 +53,16 @@ warmup() { plan_of "$1" full | cut -d' ' -f1; }
     echo '```'
     echo
   done
+  cpus=$(taskset -cp $$ 2> /dev/null | sed 's/.*: //' || true)
+  if [[ "$cpus" =~ ^([0-9]+)[-,]([0-9]+)$ ]]; then  # two threads against one on each of the first two CPUs
+    echo "- two threads against one thread on CPU ${BASH_REMATCH[1]} and on CPU ${BASH_REMATCH[2]}, interleaved:"
+    echo
+    echo '```'
+    (cd "$FPK_BENCH_DIR/scenes" && "$bin" --rounds $((2 * rounds)) --round-seconds 1 \
+      --warmup "$(warmup spheres32000)" --threads 2 spheres32000.scene \
+      --threads 1 --cpu "${BASH_REMATCH[1]}" spheres32000.scene --cpu "${BASH_REMATCH[2]}" spheres32000.scene)
+    echo '```'
+  fi
 } > "$md.tmp"
 mv "$md.tmp" "$md"
 echo "wrote $md" >&2
