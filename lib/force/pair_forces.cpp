@@ -94,6 +94,17 @@ void for_each_piece(const VerletList& list, size_t lo, size_t hi, Fn&& fn) {
   }
 }
 
+// The kernel over spheres [lo, hi), piece by piece of the list.
+void run_kernel(PairRangeKernel kernel, const PairKernelArgs& args, const VerletList& list, size_t lo, size_t hi,
+                PairKernelState& k) {
+  for_each_piece(list, lo, hi, [&](const VerletList::Piece& p, size_t from, size_t to) {
+    PairKernelArgs piece_args = args;
+    piece_args.nbr = p.nbr;
+    piece_args.nbr_base = p.base;
+    kernel(piece_args, from, to, k);
+  });
+}
+
 // The blocks of slots outside [lo, hi) that the pairs of spheres [lo, hi) reach (PairKernelState::spill_at), in
 // order, and where each starts in the spill. With pairs under their lower slot these are the first cells of
 // the next thread's share and, through the periodic boundary, the last cells of the box.
@@ -141,12 +152,7 @@ void PairForces::run_stolen_chunk(const PairKernelArgs& args, const VerletList& 
   ts.k.own_lo = ts.k.own_hi = 0;
   ts.k.spill = ts.steal_spill.data();
   ts.k.spill_at = ts.steal_at.data();
-  for_each_piece(list, lo, hi, [&](const VerletList::Piece& p, size_t from, size_t to) {
-    PairKernelArgs piece_args = args;
-    piece_args.nbr = p.nbr;
-    piece_args.nbr_base = p.base;
-    kernel(piece_args, from, to, ts.k);
-  });
+  run_kernel(kernel, args, list, lo, hi, ts.k);
   ts.entries += list.offsets()[hi] - list.offsets()[lo];
   ++ts.stolen;
 }
@@ -182,9 +188,8 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
 
   const bool cleared = in.forces_zero && out.f.size() == 3 * n;
   out.f.resize(3 * n);  // each thread clears its own share, unless the caller did
-  // Work stealing: a thread that has finished its chunks takes the others' last ones, so that a thread slowed
-  // for a moment (the host's other work, an interrupt) does not leave the rest waiting; the measured-rate
-  // split keeps the steals to the end of the loop. Not at a build, whose step finds the chunks.
+  // Work stealing (parallel/chunk_claim.h) on top of the measured-rate split, which keeps the steals to the
+  // end of the loop; not at a build, whose step finds the chunks.
   const bool steal = reach_known && nthreads > 1;
   for (int t = 0; t < nthreads; ++t)
     claims_[t].reset(steal ? static_cast<uint32_t>(threads_[t].chunks.size() - 1) : 0);
@@ -221,21 +226,17 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
       ts.k.own_hi = hi;
       ts.k.spill = need > 0 ? ts.spill.data() : nullptr;
       ts.k.spill_at = ts.spill_at.data();
-      for_each_piece(list, from_slot, to_slot, [&](const VerletList::Piece& p, size_t from, size_t to) {
-        PairKernelArgs piece_args = args;
-        piece_args.nbr = p.nbr;
-        piece_args.nbr_base = p.base;
-        kernel(piece_args, from, to, ts.k);
-      });
+      run_kernel(kernel, args, list, from_slot, to_slot, ts.k);
       ts.entries += offsets[to_slot] - offsets[from_slot];
     };
     if (!steal) {
       run_own(lo, hi);
     } else {
       for (long c; (c = claims_[t].take_front()) >= 0;) run_own(ts.chunks[c], ts.chunks[c + 1]);
-      // The steal spill stays below an eighth of the slots (the memory budget at 10^6 spheres).
+      // The steal spill stays below about a sixteenth of the slots (1.5 B per sphere: the memory budget at 10^6
+      // spheres), room for a chunk and its reach there.
       for (int u = (t + 1) % nthreads; u != t; u = (u + 1) % nthreads)
-        for (long c; ts.steal_blocks.size() * PairKernelState::kSpillBlock < n / 8 && (c = claims_[u].take_back()) >= 0;)
+        for (long c; ts.steal_blocks.size() * PairKernelState::kSpillBlock < n / 16 && (c = claims_[u].take_back()) >= 0;)
           run_stolen_chunk(args, list, kernel, t, threads_[u].chunks[c], threads_[u].chunks[c + 1]);
     }
     ts.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

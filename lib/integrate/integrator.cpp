@@ -81,12 +81,9 @@ double sum_over_ranges(size_t nb, double unit, ThreadPool* pool, const AddRange&
     return total.value();
   }
   const int parts = pool->size();
-  struct alignas(64) Partial {  // a line each: the threads add to them chunk by chunk
-    ExactSum sum;
-  };
-  std::vector<Partial> partial(parts, Partial{ExactSum(unit)});
-  pool->run_chunks(nb, [&](size_t lo, size_t hi, int t) { add_range(lo, hi, partial[t].sum); });
-  for (const Partial& p : partial) total.add(p.sum);
+  std::vector<OnOwnLine<ExactSum>> partial(parts, {ExactSum(unit)});
+  pool->run_chunks(nb, [&](size_t lo, size_t hi, int t) { add_range(lo, hi, partial[t].value); });
+  for (const OnOwnLine<ExactSum>& p : partial) total.add(p.value);
   return total.value();
 }
 

@@ -178,22 +178,28 @@ void sort_by_cell(const std::vector<uint32_t>& cell_of, size_t ncell, std::vecto
     for (size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
     return;
   }
-  std::vector<std::vector<uint32_t>> next(parts);  // per thread and cell: its count, then where its next goes
+  // Per thread and cell: its count, then where its next slot goes; thread 0's in head itself, so that two
+  // threads need no more memory than one (at 10^6 spheres the sort's scratch is part of the peak). After the
+  // placing, the last thread's next of cell c is where cell c + 1 starts.
+  std::vector<std::vector<uint32_t>> next(parts - 1);
+  auto at_of = [&](int t) { return t == 0 ? head.data() : next[t - 1].data(); };
   run_on_threads(pool, [&](int t) {
     const auto [lo, hi] = slots_of_thread(pool, n, t);
-    next[t].assign(ncell, 0);
-    for (size_t i = lo; i < hi; ++i) ++next[t][cell_of[i]];
+    if (t > 0) next[t - 1].assign(ncell, 0);
+    uint32_t* at = at_of(t);
+    for (size_t i = lo; i < hi; ++i) ++at[cell_of[i]];
   });
   uint32_t placed = 0;
-  for (size_t c = 0; c < ncell; ++c) {
-    head[c] = placed;
-    for (std::vector<uint32_t>& at : next) placed += std::exchange(at[c], placed);
-  }
-  head[ncell] = placed;
+  for (size_t c = 0; c < ncell; ++c)
+    for (int t = 0; t < parts; ++t) placed += std::exchange(at_of(t)[c], placed);
   run_on_threads(pool, [&](int t) {
     const auto [lo, hi] = slots_of_thread(pool, n, t);
-    for (size_t i = lo; i < hi; ++i) sorted[next[t][cell_of[i]]++] = static_cast<uint32_t>(i);
+    uint32_t* at = at_of(t);
+    for (size_t i = lo; i < hi; ++i) sorted[at[cell_of[i]]++] = static_cast<uint32_t>(i);
   });
+  const uint32_t* last = at_of(parts - 1);
+  for (size_t c = ncell; c-- > 0;) head[c + 1] = last[c];
+  head[0] = 0;
 }
 }  // namespace
 
@@ -633,12 +639,9 @@ bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* po
     max_ds2 = range_max(0, n);
   } else {
     const int parts = pool->size();
-    struct alignas(64) PartMax {  // a line each: the threads update them chunk by chunk
-      double value = 0.0;
-    };
-    std::vector<PartMax> part_max(parts);
+    std::vector<OnOwnLine<double>> part_max(parts, {0.0});
     pool->run_chunks(n, [&](size_t lo, size_t hi, int t) { part_max[t].value = std::max(part_max[t].value, range_max(lo, hi)); });
-    for (const PartMax& m : part_max) max_ds2 = m.value > max_ds2 ? m.value : max_ds2;
+    for (const OnOwnLine<double>& m : part_max) max_ds2 = m.value > max_ds2 ? m.value : max_ds2;
   }
   const double delta = ref_box_ * std::sqrt(max_ds2);
   const double shrink = std::max(0.0, ref_box_ / box - 1.0);

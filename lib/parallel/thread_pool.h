@@ -84,6 +84,12 @@ void parallel_ranges(ThreadPool* pool, size_t n, const F& fn) {
   });
 }
 
+// A per-thread partial result on a cache line of its own: the threads update theirs chunk by chunk.
+template <class T>
+struct alignas(64) OnOwnLine {
+  T value;
+};
+
 // fn(lo, hi, t) over chunks of [0, n) on the pool's threads, with work stealing (ThreadPool::run_chunks); all of
 // [0, n) on thread 0 without a pool.
 template <class F>

@@ -571,12 +571,10 @@ Observables Simulation::observables() const {
   // Sums that do not depend on the order of the bodies: exact kinetic sums (integrate/exact_sum.h), on the
   // pool's threads (the guards ask every 10 steps; one thread's pass was 0.5% of a two-thread step at 32000
   // spheres), and the particle volume as count x volume per template.
-  struct alignas(64) Partial {  // a line each: the threads add to them chunk by chunk
-    ExactSum trans, rot;
-  };
-  std::vector<Partial> partial(pool_ ? pool_->size() : 1, Partial{ExactSum(par_.kT), ExactSum(par_.kT)});
+  const size_t parts = pool_ ? pool_->size() : 1;
+  std::vector<OnOwnLine<ExactSum>> trans_part(parts, {ExactSum(par_.kT)}), rot_part(parts, {ExactSum(par_.kT)});
   parallel_chunks(pool_.get(), compact_ ? px_.size() : sys_.bodies.size(), [&](size_t lo, size_t hi, int t) {
-    ExactSum& trans = partial[t].trans;
+    ExactSum& trans = trans_part[t].value;
     if (compact_) {
       for (size_t j = lo; j < hi; ++j)
         trans.add(norm2(Vec3(px_[j], py_[j], pz_[j])) / sys_.templates[slot_template_[j]].mass);
@@ -588,14 +586,14 @@ Observables Simulation::observables() const {
       trans.add(norm2(b.P) / tb.mass);
       if (tb.rotates()) {
         const Vec3 L = body_angular_momentum(b);
-        partial[t].rot.add(dot(L, angular_velocity(L, tb.inertia)));
+        rot_part[t].value.add(dot(L, angular_velocity(L, tb.inertia)));
       }
     }
   });
   ExactSum trans(par_.kT), rot(par_.kT);
-  for (const Partial& p : partial) {
-    trans.add(p.trans);
-    rot.add(p.rot);
+  for (size_t t = 0; t < parts; ++t) {
+    trans.add(trans_part[t].value);
+    rot.add(rot_part[t].value);
   }
   const int rot_dof = rot_dof_;
   const std::vector<long long>& count = template_count_;
