@@ -16,7 +16,7 @@ while [ $# -gt 0 ]; do
     --rounds) [ $# -ge 2 ] && [[ "$2" =~ ^([2-9]|[1-9][0-9]+)$ ]] || die "--rounds needs a count >= 2"; rounds="$2"; shift ;;
     --build) [ $# -ge 2 ] || die "--build needs a directory"; build="$2"; shift ;;
     --out) [ $# -ge 2 ] || die "--out needs a directory"; out="$2"; shift ;;
-    -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
   esac
   shift
