@@ -213,7 +213,9 @@ void VerletList::fill_grid(const double* fx, const double* fy, const double* fz,
   run_on_threads(pool, [&](int t) {
     const auto [lo, hi] = slots_of_thread(pool, n, t);
     for (size_t i = lo; i < hi; ++i) g.cell_of[i] = cell_index(fx[i], fy[i], fz[i], cells);
-    for (size_t i = lo + 1; i < hi && ordered[t]; ++i) ordered[t] = g.cell_of[i - 1] <= g.cell_of[i];
+    bool in_order = true;  // written to the shared flags once: they share a cache line
+    for (size_t i = lo + 1; i < hi && in_order; ++i) in_order = g.cell_of[i - 1] <= g.cell_of[i];
+    ordered[t] = in_order;
   });
   bool in_order = n > 0;
   for (int t = 0; t < parts; ++t) {
