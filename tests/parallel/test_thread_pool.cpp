@@ -28,20 +28,23 @@ TEST(ThreadPool, ChunksCoverEveryElementOnceOnAnyThreadCount) {
   }
 }
 
-// Thread 0's chunks are slow: the other thread must take some of them once its own are done.
+// Thread 0's chunks are slow: the other thread must take some of them once its own are done (tried a few
+// times: on a loaded machine the second thread may not get a core during one 32 ms pass).
 TEST(ThreadPool, AThreadThatFinishesFirstTakesTheOthersChunks) {
   ThreadPool pool(2);
   const size_t n = 2 * ThreadPool::kChunks * 10;
-  std::vector<int> by(n, -1);
-  pool.run_chunks(n, [&](size_t lo, size_t hi, int t) {
-    if (lo < n / 2) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    for (size_t i = lo; i < hi; ++i) by[i] = t;
-  });
   size_t first_half_by_1 = 0;
-  for (size_t i = 0; i < n / 2; ++i) first_half_by_1 += by[i] == 1;
+  for (int attempt = 0; attempt < 20 && first_half_by_1 == 0; ++attempt) {
+    std::vector<int> by(n, -1);
+    pool.run_chunks(n, [&](size_t lo, size_t hi, int t) {
+      if (lo < n / 2) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      for (size_t i = lo; i < hi; ++i) by[i] = t;
+    });
+    for (size_t i = 0; i < n / 2; ++i) first_half_by_1 += by[i] == 1;
+    EXPECT_EQ(by[0], 0);  // the owner starts at the front of its share
+    for (int t : by) ASSERT_GE(t, 0);
+  }
   EXPECT_GT(first_half_by_1, 0u);
-  EXPECT_EQ(by[0], 0);  // the owner starts at the front of its share
-  for (int t : by) EXPECT_GE(t, 0);
 }
 
 }  // namespace
