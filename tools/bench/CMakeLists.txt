@@ -46,16 +46,12 @@ if(FPK_BUILD_TESTS)
                    ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene)
   set_tests_properties(scaling_cpu_not_allowed PROPERTIES TIMEOUT 60
                        PASS_REGULAR_EXPRESSION "option --cpu: this process may not run on CPU 1023")
-  cmake_host_system_information(RESULT fpk_logical_cpus QUERY NUMBER_OF_LOGICAL_CORES)
-  if(fpk_logical_cpus GREATER_EQUAL 2)
-    # Two threads against one thread pinned to each of two CPUs: the parallel efficiency line.
-    add_test(NAME scaling_thread_efficiency_smoke
-             COMMAND fillerpack_scaling --rounds 2 --round-seconds 1 --min-steps 5 --warmup 10
-                     --threads 2 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene --threads 1 --cpu 0
-                     ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene --cpu 1 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene)
-    set_tests_properties(scaling_thread_efficiency_smoke PROPERTIES TIMEOUT 60
-                         PASS_REGULAR_EXPRESSION "smoke +216 +1 +1 .*parallel efficiency \\(speed / sum of the one-thread speeds\\): [0-9.]+, ")
-  endif()
+  # Two threads against one thread pinned to each of two CPUs: the parallel efficiency line.
+  add_test(NAME scaling_thread_efficiency_smoke
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/efficiency_smoke.sh $<TARGET_FILE:fillerpack_scaling>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene)
+  set_tests_properties(scaling_thread_efficiency_smoke PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77
+                       PASS_REGULAR_EXPRESSION "smoke +216 +1 +[0-9]+ .*parallel efficiency \\(speed / sum of the one-thread speeds\\): [0-9.]+, ")
   add_test(NAME scaling_needs_two_scenes COMMAND fillerpack_scaling ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene)
   set_tests_properties(scaling_needs_two_scenes PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "give at least two scenes")
   add_test(NAME bench_bad_option_is_reported COMMAND fillerpack_bench ${CMAKE_CURRENT_SOURCE_DIR}/scenes/smoke.scene --steps 0)
