@@ -221,11 +221,11 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
     ts.scratch.prepare(ts.k, out.f.data(), steal ? longest_ : ts.longest);
     ts.min_r2.assign(static_cast<size_t>(ntypes_) * ntypes_, std::numeric_limits<double>::infinity());
     ts.k.min_r2 = ts.min_r2.data();
+    ts.k.own_lo = lo;  // the own chunks' targets; a stolen chunk sets its own after them
+    ts.k.own_hi = hi;
+    ts.k.spill = need > 0 ? ts.spill.data() : nullptr;
+    ts.k.spill_at = ts.spill_at.data();
     auto run_own = [&](size_t from_slot, size_t to_slot) {
-      ts.k.own_lo = lo;
-      ts.k.own_hi = hi;
-      ts.k.spill = need > 0 ? ts.spill.data() : nullptr;
-      ts.k.spill_at = ts.spill_at.data();
       run_kernel(kernel, args, list, from_slot, to_slot, ts.k);
       ts.entries += offsets[to_slot] - offsets[from_slot];
     };

@@ -76,13 +76,8 @@ void kick_rotate_drift(System& s, const BodyLoads& loads, double half, double h,
 template <class AddRange>
 double sum_over_ranges(size_t nb, double unit, ThreadPool* pool, const AddRange& add_range) {
   ExactSum total(unit);
-  if (!pool || pool->size() == 1) {
-    add_range(size_t{0}, nb, total);
-    return total.value();
-  }
-  const int parts = pool->size();
-  std::vector<OnOwnLine<ExactSum>> partial(parts, {ExactSum(unit)});
-  pool->run_chunks(nb, [&](size_t lo, size_t hi, int t) { add_range(lo, hi, partial[t].value); });
+  std::vector<OnOwnLine<ExactSum>> partial(pool ? pool->size() : 1, {ExactSum(unit)});
+  parallel_chunks(pool, nb, [&](size_t lo, size_t hi, int t) { add_range(lo, hi, partial[t].value); });
   for (const OnOwnLine<ExactSum>& p : partial) total.add(p.value);
   return total.value();
 }

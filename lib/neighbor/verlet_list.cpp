@@ -636,15 +636,10 @@ bool VerletList::needs_rebuild(const SphereCoords& s, double box, ThreadPool* po
     return max_fraction_displacement2(s.x + lo, s.y + lo, s.z + lo, frac_x_.data() + lo, frac_y_.data() + lo,
                                       frac_z_.data() + lo, hi - lo, inv_box);
   };
+  std::vector<OnOwnLine<double>> part_max(pool ? pool->size() : 1, {0.0});
+  parallel_chunks(pool, n, [&](size_t lo, size_t hi, int t) { part_max[t].value = std::max(part_max[t].value, range_max(lo, hi)); });
   double max_ds2 = 0.0;
-  if (!pool || pool->size() == 1) {
-    max_ds2 = range_max(0, n);
-  } else {
-    const int parts = pool->size();
-    std::vector<OnOwnLine<double>> part_max(parts, {0.0});
-    pool->run_chunks(n, [&](size_t lo, size_t hi, int t) { part_max[t].value = std::max(part_max[t].value, range_max(lo, hi)); });
-    for (const OnOwnLine<double>& m : part_max) max_ds2 = m.value > max_ds2 ? m.value : max_ds2;
-  }
+  for (const OnOwnLine<double>& m : part_max) max_ds2 = m.value > max_ds2 ? m.value : max_ds2;
   const double delta = ref_box_ * std::sqrt(max_ds2);
   const double shrink = std::max(0.0, ref_box_ / box - 1.0);
   const double allowed = skin_ - max_cut_ * shrink;  // the bound on delta_i + delta_j (verlet_list.h)
