@@ -112,6 +112,15 @@ size_t scan_runs(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* 
 }
 
 FPK_CLONES
+void max_of_three(const double* __restrict a, const double* __restrict b, const double* __restrict c, size_t n,
+                  double* __restrict out) {
+  for (size_t k = 0; k < n; ++k) {
+    const double ab = a[k] > b[k] ? a[k] : b[k];
+    out[k] = ab > c[k] ? ab : c[k];
+  }
+}
+
+FPK_CLONES
 void fraction_displacements2(const double* __restrict x, const double* __restrict y, const double* __restrict z,
                              const double* __restrict ref_x, const double* __restrict ref_y,
                              const double* __restrict ref_z, size_t n, double inv_box, double* __restrict out) {

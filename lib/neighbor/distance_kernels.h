@@ -37,6 +37,9 @@ void fraction_displacements2(const double* x, const double* y, const double* z, 
 double max_fraction_displacement2(const double* x, const double* y, const double* z, const double* ref_x,
                                   const double* ref_y, const double* ref_z, size_t n, double inv_box);
 
+// out[k] = max(a[k], b[k], c[k]) for k < n, of numbers that are not NaN (the rebuild check's max filters).
+void max_of_three(const double* a, const double* b, const double* c, size_t n, double* out);
+
 // Runs of candidate slots [lo, hi) for sphere i in a list build: the candidates of other bodies
 // (body[k] != body_i) within their list range (r2 < cut2[type[k]], or cut2[0] when type is null), with r2 as
 // run_distances gives it, are appended to out, run after run; returns how many. out must have room for all

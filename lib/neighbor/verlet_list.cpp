@@ -245,6 +245,7 @@ void VerletList::fill_grid(const double* fx, const double* fy, const double* fz,
 
 void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<uint32_t>& order,
                                ThreadPool* pool) const {
+  cell_scratch_ = CellScratch();  // the rebuild that follows needs the memory
   const size_t n = s.count;
   const double inv_box = 1.0 / box;
   const double class_range = size_class_range(count_per_type(s));
@@ -284,6 +285,7 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
 }
 
 void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
+  cell_scratch_ = CellScratch();
   const size_t n = s.count;
   const double inv_box = 1.0 / box;
   frac_x_.resize(n);
@@ -659,7 +661,9 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
   // Largest and second largest displacement (L0 |s - s0|) of the spheres each cell held at the build.
   const int cells = grid_.side;
   const size_t ncell = static_cast<size_t>(cells) * cells * cells;
-  std::vector<double> first(ncell), second(ncell);
+  CellScratch& cs = cell_scratch_;
+  for (std::vector<double>* v : {&cs.first, &cs.second, &cs.near1, &cs.near2, &cs.scratch}) v->resize(ncell);
+  std::vector<double>&first = cs.first, &second = cs.second, &near1 = cs.near1, &near2 = cs.near2, &scratch = cs.scratch;
   const double inv_box = 1.0 / box;
   const uint32_t* head = grid_.head.data();
   parallel_ranges(pool, ncell, [&](size_t lo, size_t hi) {
@@ -688,7 +692,6 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
   // far_allowed (needs_rebuild).
   const size_t side = static_cast<size_t>(cells);
   const size_t stride[3] = {side * side, side, 1};
-  std::vector<double> near1(ncell), near2(ncell), scratch(ncell);
   // to = the filter of `from` along x, then y, then z (through scratch); each pass whole z rows at a time, the
   // threads on their own x planes (no cache line is written by two of them). Below 2^16 cells one thread is
   // faster (32000 spheres, 6859 cells: 15 us for both filters, 22 us on two threads).
@@ -703,14 +706,12 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
             const double* at = src + row;
             if (axis == 2) {
               out[0] = std::max(std::max(at[side - 1], at[0]), at[1]);
-              for (size_t z = 1; z + 1 < side; ++z) out[z] = std::max(std::max(at[z - 1], at[z]), at[z + 1]);
+              max_of_three(at, at + 1, at + 2, side - 2, out + 1);
               out[side - 1] = std::max(std::max(at[side - 2], at[side - 1]), at[0]);
               continue;
             }
             const size_t k = axis == 0 ? x : y, up = (k + 1) % side, down = (k + side - 1) % side;
-            const double* lo = at + (down - k) * stride[axis];
-            const double* hi = at + (up - k) * stride[axis];
-            for (size_t z = 0; z < side; ++z) out[z] = std::max(std::max(lo[z], at[z]), hi[z]);
+            max_of_three(at + (down - k) * stride[axis], at, at + (up - k) * stride[axis], side, out);
           }
       });
     };

@@ -109,6 +109,14 @@ class VerletList {
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g, ThreadPool* pool) const;
   bool needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, double next_allowed,
                               ThreadPool* pool) const;
+  // needs_rebuild_by_cells' per-cell arrays, kept from one call to the next until the list is rebuilt: at 10^6
+  // spheres they are five arrays of 1.9 MB, which came fresh from mmap, page faults and zeroing included, at
+  // nearly every step (1-1.5% of a step in perf). spatial_order() and build() drop them, so that they never
+  // add to a rebuild's peak memory (and needs_rebuild() must not run on one list from two threads at once).
+  struct CellScratch {
+    std::vector<double> first, second, near1, near2, scratch;
+  };
+  mutable CellScratch cell_scratch_;
 
   std::vector<uint32_t> offsets_;
   std::vector<std::vector<uint32_t>> pieces_;  // piece t: spheres [piece_first_[t], piece_first_[t + 1])
