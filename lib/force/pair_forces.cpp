@@ -112,13 +112,14 @@ void blocks_reached(const VerletList& list, size_t lo, size_t hi, size_t n, std:
                     std::vector<uint32_t>& spill_at) {
   constexpr int kShift = PairKernelState::kSpillBlockShift;
   spill_at.assign((n >> kShift) + 1, 0);
+  blocks.clear();
+  if (lo == 0 && hi >= n) return;  // one thread: nothing lies outside (no pass over a list of 45 MB at 10^6)
   for_each_piece(list, lo, hi, [&](const VerletList::Piece& p, size_t from, size_t to) {
     for (uint32_t k = list.offsets()[from]; k < list.offsets()[to]; ++k) {
       const size_t j = p.nbr[k - p.base];
       if (j < lo || j >= hi) spill_at[j >> kShift] = 1;
     }
   });
-  blocks.clear();
   for (size_t b = 0; b < spill_at.size(); ++b)
     if (spill_at[b]) {
       spill_at[b] = static_cast<uint32_t>(blocks.size() * PairKernelState::kSpillBlock);
