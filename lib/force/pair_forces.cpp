@@ -79,6 +79,10 @@ void PairForces::balance(const VerletList& list, int nthreads) {
 namespace {
 
 constexpr uint32_t kNoBlock = UINT32_MAX;
+// The pair loop prefetches the slots it reads first (pair_kernel_impl.h, prefetch_first_reads) only where its
+// arrays (~120 bytes per slot with the list) outgrow a last-level cache of 32 MB: below that the data comes from
+// cache, and the prefetches cost load slots (4000 spheres, one thread: pair loop 2-4% slower with them).
+constexpr size_t kFirstReadPrefetchSlots = size_t{1} << 18;
 // Chunks per thread: a thread that finishes first waits at most for one chunk of the other's (1/64 of the
 // pairs on two threads); each costs one claim and one kernel call.
 constexpr size_t kChunksPerThread = 32;
@@ -183,7 +187,8 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
                             nullptr, 0, coeff_.data(), ntypes_, in.box, 1.0 / in.box,
                             in.seed, in.step, kappa_, random_amplitude_,
                             scale_.force_to_fixed, scale_.energy_to_fixed, scale_.max_pair_force,
-                            scale_.heavy_pair_force, scale_.max_pair_energy};
+                            scale_.heavy_pair_force, scale_.max_pair_energy,
+                            n, n >= kFirstReadPrefetchSlots ? list.first_read_lead() : 0};
   // Without friction there is no noise either (lambda^2 = 2 kappa kT): no draws.
   const PairRangeKernel kernel = pair_kernel_for(uniform_n_, random_amplitude_ != 0.0, ntypes_ == 1, offsets_used, compute_energy_);
 

@@ -581,10 +581,37 @@ inline size_t separations(const fpk::PairKernelArgs& a, const Batch& b, size_t m
 // hardware prefetcher does not follow it: at 10^6 spheres the list (~45 bytes per sphere) comes from memory.
 // The loop asks for the list's line of the sphere kListAhead ahead. 10^6 spheres, one thread, with and without
 // in one process (copies of the scene, interleaved): pair loop 86.0 -> 82.6 ns per sphere-step at 64 ahead;
-// in a second run 83.8 at 64, 82.8 at 256; at 4000 spheres the list is in cache. Prefetching the lines of the
-// leading cell column (where slots are read first this step) gained nothing in the same test (85.6), nor did
-// numbering the cells in strips (a smaller window of slots read ahead). A prefetch changes no value.
+// in a second run 83.8 at 64, 82.8 at 256; at 4000 spheres the list is in cache. Numbering the cells in strips
+// (a smaller window of slots read ahead) gained nothing in the same test. A prefetch changes no value.
 constexpr size_t kListAhead = 256;
+
+// Where the list was built on cell-ordered slots, the pair loop reads a slot's data for the first time this step
+// when its i is the lowest sphere of the slot's stencil, a fixed number of slots before it
+// (VerletList::first_read_lead). At 10^6 spheres that data (position, velocity, id, force sums: 76 bytes) comes
+// from memory, among the gathers of five cell columns that the hardware prefetcher does not follow. Every
+// eighth sphere prefetches the lines of the eight slots kFirstReadMargin beyond its lead. 10^6 spheres, one
+// thread, with and without in one process (copies of the scene in interleaved rounds, 16 or 10 of 3 s): pair
+// loop 180.4 -> 173.3 and 139.4 -> 132.2 ns per sphere-step (mean of two copies each). The caller turns it off
+// where the data fits in cache (pair_forces.cpp). (Session 8 saw no gain from prefetching the leading cell
+// column's lines; this takes every array that a pair reads, the force sums too.) A prefetch changes no value.
+constexpr size_t kFirstReadMargin = 64;
+
+// Always inlined: GCC takes a function of nothing but prefetches for one without effect and drops its calls.
+inline __attribute__((always_inline)) void prefetch_first_reads(const fpk::PairKernelArgs& a,
+                                                                const fpk::PairKernelState& ts, size_t i) {
+  const size_t s = i + a.lead + kFirstReadMargin;
+  if (a.lead == 0 || (i & 7) != 0 || s + 8 > a.slots) return;
+  __builtin_prefetch(a.x + s, 0, 3);
+  __builtin_prefetch(a.y + s, 0, 3);
+  __builtin_prefetch(a.z + s, 0, 3);
+  __builtin_prefetch(a.vx + s, 0, 3);
+  __builtin_prefetch(a.vy + s, 0, 3);
+  __builtin_prefetch(a.vz + s, 0, 3);
+  __builtin_prefetch(a.id + s, 0, 3);  // half a line: the next eighth sphere's covers the rest
+  __builtin_prefetch(ts.f + 3 * s, 1, 3);  // eight slots' three sums: three lines
+  __builtin_prefetch(ts.f + 3 * s + 8, 1, 3);
+  __builtin_prefetch(ts.f + 3 * s + 16, 1, 3);
+}
 
 // N > 0: every pair has exponent N; N = 0: each pair its own. kOneType: a single sphere type, one coefficient.
 template <int N, bool kNoise, bool kOneType, bool kOffsets, bool kEnergy>
@@ -595,6 +622,7 @@ void pair_kernel_range(const fpk::PairKernelArgs& a, size_t lo, size_t hi, fpk::
   size_t m = 0, nr = 0;
   for (size_t i = lo; i < hi; ++i) {
     if (i + kListAhead < hi) __builtin_prefetch(a.nbr + (a.offsets[i + kListAhead] - a.nbr_base), 0, 3);
+    prefetch_first_reads(a, ts, i);
     const uint32_t* js = a.nbr + (a.offsets[i] - a.nbr_base);
     const size_t count = a.offsets[i + 1] - a.offsets[i];
     const size_t begin = m;

@@ -310,6 +310,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   const int cells = grid_.side;
   by_class_ = by_class && cells > 0;
   cell_ordered_ = false;
+  first_read_lead_ = 0;
   if (by_class_) {
     build_by_class(s, box, pool, per_type);
     return;
@@ -320,6 +321,10 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   // is a plain run of slots: the distance loop reads contiguous memory and vectorises.
   const bool cell_ordered = cells > 0 && slots_in_cell_order();
   cell_ordered_ = cell_ordered;
+  if (cell_ordered) {  // cells numbered row-major, z fastest: the stencil's last cell is (x + 1, y + 1, z + 1)
+    const double side = cells;
+    first_read_lead_ = static_cast<size_t>(static_cast<double>(n) * (side * side + side + 1.0) / (side * side * side));
+  }
 
   // Candidates of slot i: the slots j > i of its 27 cells (or all j > i without a grid). Distances come from
   // the wrapped fractional positions: the list only has to be a superset of the pairs within r_c + skin.

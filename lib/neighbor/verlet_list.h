@@ -78,6 +78,9 @@ class VerletList {
   // the list is keyed on.
   uint64_t build_stamp() const { return stamp_; }
   double max_cut() const { return max_cut_; }
+  // How far ahead of sphere i, in slots, the pair loop first reads a slot's data when the list was built on
+  // cell-ordered slots: the last cell of i's stencil, (side^2 + side + 1) cells on; 0 otherwise.
+  size_t first_read_lead() const { return first_read_lead_; }
   double skin() const { return skin_; }
 
   // Contiguous ranges of i, one per thread, with about equal pair counts, or with pair counts in proportion to
@@ -125,7 +128,8 @@ class VerletList {
   std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;
   bool by_class_ = false;  // the last build listed pairs by size class
-  bool cell_ordered_ = false;  // the slots were in grid_ cell order at the last build: cell c's are head[c] ..
+  bool cell_ordered_ = false;
+  size_t first_read_lead_ = 0;  // the slots were in grid_ cell order at the last build: cell c's are head[c] ..
   uint64_t builds_ = 0;
   uint64_t stamp_ = 0;
 };

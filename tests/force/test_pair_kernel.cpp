@@ -156,7 +156,8 @@ Result run_kernel(PairRangeKernel kernel, const Scene& s, const FixedPointScale&
                             s.vy.data(), s.vz.data(), s.type.data(), s.id.data(), s.list.offsets().data(),
                             s.list.piece(0).nbr, 0, s.coeff.data(), s.ntypes, s.box, 1.0 / s.box, kSeed,
                             kStep, kKappa, noise ? kAmplitude : 0.0, sc.force_to_fixed, sc.energy_to_fixed,
-                            sc.max_pair_force, sc.heavy_pair_force, sc.max_pair_energy};
+                            sc.max_pair_force, sc.heavy_pair_force, sc.max_pair_energy, s.n,
+                            s.list.first_read_lead()};
   const std::vector<size_t> bounds = s.list.partition(parts);
   for (int t = 0; t < parts; ++t) {  // thread ranges, run one after the other
     std::vector<int64_t> f(3 * s.n, 0);
