@@ -668,7 +668,11 @@ bool VerletList::needs_rebuild_by_cells(const SphereCoords& s, double box, doubl
   const size_t ncell = static_cast<size_t>(cells) * cells * cells;
   CellScratch& cs = cell_scratch_;
   for (std::vector<double>* v : {&cs.first, &cs.second, &cs.near1, &cs.near2, &cs.scratch}) v->resize(ncell);
-  std::vector<double>&first = cs.first, &second = cs.second, &near1 = cs.near1, &near2 = cs.near2, &scratch = cs.scratch;
+  std::vector<double>& first = cs.first;
+  std::vector<double>& second = cs.second;
+  std::vector<double>& near1 = cs.near1;
+  std::vector<double>& near2 = cs.near2;
+  std::vector<double>& scratch = cs.scratch;
   const double inv_box = 1.0 / box;
   const uint32_t* head = grid_.head.data();
   parallel_ranges(pool, ncell, [&](size_t lo, size_t hi) {
