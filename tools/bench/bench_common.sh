@@ -1,4 +1,4 @@
-# Helpers shared by run_all.sh and side_by_side.sh (sourced, not run).
+# Helpers shared by the bench scripts (sourced, not run).
 # Nothing here may write a path or host name of the machine into a result file: results are labelled by
 # the CPU model and core count only (machine_label).
 
@@ -28,6 +28,12 @@ machine_label() {
 }
 
 load_average() { cut -d' ' -f1-3 /proc/loadavg; }
+
+# The CPUs this shell may run on, one per line in order ("0,2-3" -> 0 2 3); nothing without taskset.
+allowed_cpus() {
+  taskset -cp $$ 2> /dev/null | sed 's/.*: //' | tr ',' '\n' |
+    awk -F- '{ if (NF == 2) for (c = $1; c <= $2; ++c) print c; else if ($1 != "") print $1 }'
+}
 
 # What produced a result: the source tree's commit when the run started and when the benchmark binary was
 # built (a commit id and a time, never a path). A binary older than the last commit shows it was not rebuilt.

@@ -38,10 +38,12 @@ warmup() { plan_of "$1" full | cut -d' ' -f1; }
   echo "- machine: $(cpu_model), $(nproc) logical CPUs (nproc)"
   echo "- tools/bench/scaling.sh --rounds $rounds"
   echo
+  cpus=()
+  while read -r cpu; do cpus+=("$cpu"); done < <(allowed_cpus)
   for t in 1 2; do
     pin=()
-    if [ "$t" = 1 ] && command -v taskset > /dev/null; then
-      cpu=$(taskset -cp $$ | sed 's/.*: //; s/[,-].*//')  # the first CPU this shell may run on
+    if [ "$t" = 1 ] && [ "${#cpus[@]}" -ge 1 ]; then
+      cpu=${cpus[0]}  # the first CPU this shell may run on
       pin=(taskset -c "$cpu")
       echo "- one thread: pinned to CPU $cpu (taskset -c $cpu)"
       echo
@@ -53,14 +55,13 @@ warmup() { plan_of "$1" full | cut -d' ' -f1; }
     echo '```'
     echo
   done
-  cpus=$(taskset -cp $$ 2> /dev/null | sed 's/.*: //' || true)
-  if [[ "$cpus" =~ ^([0-9]+)[-,]([0-9]+)$ ]]; then  # two threads against one on each of the first two CPUs
-    echo "- two threads against one thread on CPU ${BASH_REMATCH[1]} and on CPU ${BASH_REMATCH[2]}, interleaved:"
+  if [ "${#cpus[@]}" -ge 2 ]; then  # two threads against one on each of the first two CPUs
+    echo "- two threads against one thread on CPU ${cpus[0]} and on CPU ${cpus[1]}, interleaved:"
     echo
     echo '```'
     (cd "$FPK_BENCH_DIR/scenes" && "$bin" --rounds $((2 * rounds)) --round-seconds 1 \
       --warmup "$(warmup spheres32000)" --threads 2 spheres32000.scene \
-      --threads 1 --cpu "${BASH_REMATCH[1]}" spheres32000.scene --cpu "${BASH_REMATCH[2]}" spheres32000.scene)
+      --threads 1 --cpu "${cpus[0]}" spheres32000.scene --cpu "${cpus[1]}" spheres32000.scene)
     echo '```'
   fi
 } > "$md.tmp"
