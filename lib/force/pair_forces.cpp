@@ -87,12 +87,18 @@ constexpr size_t kFirstReadPrefetchSlots = size_t{1} << 18;
 // pairs on two threads); each costs one claim and one kernel call.
 constexpr size_t kChunksPerThread = 32;
 constexpr size_t kLeastChunkSpheres = 64;
+constexpr size_t kLeastStealSpillSlots = size_t{1} << 16;
 
 // fn(piece, from, to) for each piece of the list that holds spheres of [lo, hi), with [from, to) their overlap.
 template <class Fn>
 void for_each_piece(const VerletList& list, size_t lo, size_t hi, Fn&& fn) {
-  for (size_t p = 0; p < list.piece_count(); ++p) {
+  // The pieces tile the slots in order (a few dozen per thread): from the first that ends past lo.
+  size_t p = 0;
+  for (size_t step = list.piece_count(); step > 0; step /= 2)
+    while (p + step <= list.piece_count() && list.piece(p + step - 1).end <= lo) p += step;
+  for (; p < list.piece_count(); ++p) {
     const VerletList::Piece piece = list.piece(p);
+    if (piece.first >= hi) break;
     const size_t from = std::max(lo, piece.first), to = std::min(hi, piece.end);
     if (from < to) fn(piece, from, to);
   }
@@ -192,18 +198,13 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
   // Without friction there is no noise either (lambda^2 = 2 kappa kT): no draws.
   const PairRangeKernel kernel = pair_kernel_for(uniform_n_, random_amplitude_ != 0.0, ntypes_ == 1, offsets_used, compute_energy_);
 
-  const bool cleared = in.forces_zero && out.f.size() == 3 * n;
-  out.f.resize(3 * n);  // each thread clears its own share, unless the caller did
-  // Work stealing (parallel/chunk_claim.h) on top of the measured-rate split, which keeps the steals to the
-  // end of the loop; not at a build, whose step finds the chunks.
-  const bool steal = reach_known && nthreads > 1;
-  for (int t = 0; t < nthreads; ++t)
-    claims_[t].reset(steal ? static_cast<uint32_t>(threads_[t].chunks.size() - 1) : 0);
-  pool.run([&](int t) {
-    const auto started = std::chrono::steady_clock::now();
-    ThreadState& ts = threads_[t];
-    const size_t lo = bounds[t], hi = bounds[t + 1];
-    if (!reach_known) {
+  if (!reach_known) {
+    // Each thread's reach, longest list and chunks, in a pass of their own: a thread that steals at this
+    // step needs the others' chunks and the longest list of all (at a build, a step in seven at 32000
+    // spheres, the threads of a split by the old rates finished 9% apart without steals).
+    pool.run([&](int t) {
+      ThreadState& ts = threads_[t];
+      const size_t lo = bounds[t], hi = bounds[t + 1];
       blocks_reached(list, lo, hi, n, ts.spill_blocks, ts.spill_at);
       ts.longest = 0;
       for (size_t i = lo; i < hi; ++i) ts.longest = std::max<size_t>(ts.longest, offsets[i + 1] - offsets[i]);
@@ -214,7 +215,25 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
                                                                  offsets[lo] + (offsets[hi] - offsets[lo]) * c / parts) - offsets));
       ts.chunks.push_back(hi);
       ts.steal_at.assign((n >> PairKernelState::kSpillBlockShift) + 1, kNoBlock);
-    }
+      ts.steal_blocks.clear();  // steal_at is new
+    });
+    longest_ = 0;
+    for (const ThreadState& ts : threads_) longest_ = std::max(longest_, ts.longest);
+    reach_stamp_ = list.build_stamp();
+    reach_threads_ = nthreads;
+  }
+
+  const bool cleared = in.forces_zero && out.f.size() == 3 * n;
+  out.f.resize(3 * n);  // each thread clears its own share, unless the caller did
+  // Work stealing (parallel/chunk_claim.h) on top of the measured-rate split, which keeps the steals to the
+  // end of the loop.
+  const bool steal = nthreads > 1;
+  for (int t = 0; t < nthreads; ++t)
+    claims_[t].reset(steal ? static_cast<uint32_t>(threads_[t].chunks.size() - 1) : 0);
+  pool.run([&](int t) {
+    const auto started = std::chrono::steady_clock::now();
+    ThreadState& ts = threads_[t];
+    const size_t lo = bounds[t], hi = bounds[t + 1];
     for (const uint32_t b : ts.steal_blocks) ts.steal_at[b] = kNoBlock;  // the last step's, already added
     ts.steal_blocks.clear();
     ts.steal_spill.clear();
@@ -239,20 +258,16 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
       run_own(lo, hi);
     } else {
       for (long c; (c = claims_[t].take_front()) >= 0;) run_own(ts.chunks[c], ts.chunks[c + 1]);
-      // The steal spill stays below about a sixteenth of the slots (1.5 B per sphere: the memory budget at 10^6
-      // spheres), room for a chunk and its reach there.
+      // The steal spill stays below a sixteenth of the slots (1.5 B per sphere: the memory budget at 10^6
+      // spheres), or 2^16 slots (1.5 MB) where that is more: a stolen chunk's blocks with those its pairs
+      // reach are a twentieth of the slots at 32000 spheres, so a sixteenth let a thread steal one chunk.
+      const size_t steal_room = std::max(n / 16, kLeastStealSpillSlots);
       for (int u = (t + 1) % nthreads; u != t; u = (u + 1) % nthreads)
-        for (long c; ts.steal_blocks.size() * PairKernelState::kSpillBlock < n / 16 && (c = claims_[u].take_back()) >= 0;)
+        for (long c; ts.steal_blocks.size() * PairKernelState::kSpillBlock < steal_room && (c = claims_[u].take_back()) >= 0;)
           run_stolen_chunk(args, list, kernel, t, threads_[u].chunks[c], threads_[u].chunks[c + 1]);
     }
     ts.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   });
-  if (!reach_known) {
-    longest_ = 0;
-    for (const ThreadState& ts : threads_) longest_ = std::max(longest_, ts.longest);
-  }
-  reach_stamp_ = list.build_stamp();
-  reach_threads_ = nthreads;
 
   int heavy = 0;
   const PairKernelState* bad = nullptr;

@@ -26,6 +26,28 @@ void run_on_threads(ThreadPool* pool, const Part& part) {
   else part(0);
 }
 
+// The list's pieces per thread (VerletList::lay_out_pieces): a thread that finishes its own builds the others'
+// last ones, so that the threads finish the build at most a piece apart. With one piece per thread they ended
+// 0.5 ms apart on average (32000 spheres on two threads; a build takes about 5 ms there): the host slows one
+// thread or the other, and the first thread's slots hold the pairs across the periodic boundary.
+constexpr size_t kPiecesPerThread = 32;
+constexpr size_t kLeastPieceSlots = 128;
+// Entries a piece is sized beyond a tenth more than its expected part: the tenth covers a large piece's
+// fluctuations, this a small one's (128 slots of ~8 entries: ~30 entries either way).
+constexpr size_t kPieceSlack = 64;
+
+// fn(p) once for each piece p of the list, on the pool's threads: thread t's pieces are
+// [t per_thread, (t + 1) per_thread), taken as ThreadPool::run_stealing takes chunks.
+template <class Fn>
+void for_each_piece_on_threads(ThreadPool* pool, size_t pieces, const Fn& fn) {
+  if (!pool || pool->size() == 1) {
+    for (size_t p = 0; p < pieces; ++p) fn(p);
+    return;
+  }
+  const uint32_t per_thread = static_cast<uint32_t>(pieces / static_cast<size_t>(pool->size()));
+  pool->run_stealing(per_thread, [&](int owner, uint32_t c, int) { fn(size_t{per_thread} * owner + c); });
+}
+
 // Wrapped fractional positions of all spheres, on the pool's threads; returns the first slot whose position is
 // not finite, or n.
 size_t wrap_all(const SphereCoords& s, double inv_box, double* fx, double* fy, double* fz, ThreadPool* pool) {
@@ -303,7 +325,8 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   const std::vector<size_t> per_type = count_per_type(s);
   const double class_range = size_class_range(per_type);
   const bool by_class = class_range > 0.0;
-  if (builds_ == 1) reserve_for_uniform_density(per_type, box, pool ? pool->size() : 1);
+  lay_out_pieces(n, pool);
+  if (builds_ == 1) reserve_for_uniform_density(per_type, box);
   grid_.side = cells_per_side(box, n, by_class ? class_range : max_cut_ + skin_);
   grid_.in_slot_order = false;
   if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_, pool);
@@ -385,29 +408,25 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
     used += scan_runs(run, runs, nruns, out.data() + used);
   };
 
-  // Each thread lists a contiguous range of slots into its own piece; read in order, the pieces are the same
-  // list for any thread count.
-  const int parts = pool ? pool->size() : 1;
-  size_pieces(n, parts, pool);
-  part_used_.assign(parts, 0);
+  // Each piece lists a contiguous range of slots; read in order, the pieces are the same list for any thread
+  // count and whichever thread built them.
+  size_pieces(n);
   offsets_.assign(n + 1, 0);
-  auto build_part = [&](int t) {
-    std::vector<uint32_t>& piece = pieces_[t];  // keeps its size
+  for_each_piece_on_threads(pool, pieces_.size(), [&](size_t p) {
+    std::vector<uint32_t>& piece = pieces_[p];  // keeps its size
     size_t used = 0;
     CellStencil stencil;
-    const auto [lo, hi] = slots_of_thread(pool, n, t);
-    for (size_t i = lo; i < hi; ++i) {
+    for (size_t i = piece_first_[p]; i < piece_first_[p + 1]; ++i) {
       collect(i, piece, used, stencil);
-      offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global below
+      offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global in join_parts
     }
-    part_used_[t] = used;
-  };
-  run_on_threads(pool, build_part);
+    part_used_[p] = used;
+  });
   // A sphere's neighbours all sit in the 27 cells around it (cells at least one list range wide): when 27 x
   // the fullest cell is below the limit, no sphere can reach it and the exact count is skipped.
   uint32_t fullest = 0;
   for (size_t c = 0; cells > 0 && c + 1 < grid_.head.size(); ++c) fullest = std::max(fullest, grid_.head[c + 1] - grid_.head[c]);
-  join_parts(n, parts, s, cells > 0 && 27u * fullest < static_cast<uint32_t>(kMaxNeighboursPerSphere), pool);
+  join_parts(n, s, cells > 0 && 27u * fullest < static_cast<uint32_t>(kMaxNeighboursPerSphere), pool);
 }
 
 const uint32_t* VerletList::neighbours_of(size_t i) const {
@@ -417,20 +436,16 @@ const uint32_t* VerletList::neighbours_of(size_t i) const {
   return pieces_[p].data() + (offsets_[i] - offsets_[piece_first_[p]]);
 }
 
-void VerletList::join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool) {
+void VerletList::join_parts(size_t n, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool) {
+  const size_t parts = pieces_.size();
   std::vector<size_t> base(parts + 1, 0);
-  for (int t = 0; t < parts; ++t) base[t + 1] = base[t] + part_used_[t];
+  for (size_t p = 0; p < parts; ++p) base[p + 1] = base[p] + part_used_[p];
   const size_t total = base[parts];
   if (total >= (size_t{1} << 32))
     throw Error("neighbour list: " + std::to_string(total) + " pairs within r_c + skin exceed 2^32");
-  piece_first_.resize(parts + 1);
-  for (int t = 0; t < parts; ++t) piece_first_[t] = slots_of_thread(pool, n, t).first;  // as build_part's
-  piece_first_[parts] = n;
-  auto make_global = [&](int t) {  // the same offsets for any thread count
-    if (t == 0) return;
-    for (size_t i = piece_first_[t]; i < piece_first_[t + 1]; ++i) offsets_[i + 1] += static_cast<uint32_t>(base[t]);
-  };
-  run_on_threads(pool, make_global);
+  for_each_piece_on_threads(pool, parts, [&](size_t p) {  // the same offsets for any thread count
+    for (size_t i = piece_first_[p]; p > 0 && i < piece_first_[p + 1]; ++i) offsets_[i + 1] += static_cast<uint32_t>(base[p]);
+  });
   if (degrees_bounded) return;
 
   std::vector<uint32_t> degree(n, 0);
@@ -508,17 +523,14 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
       tbody[t][k] = s.body[j];
     }
   }
-  const int parts = pool ? pool->size() : 1;
-  size_pieces(n, parts, pool);
-  part_used_.assign(parts, 0);
+  size_pieces(n);
   offsets_.assign(n + 1, 0);
-  auto build_part = [&](int t) {
-    std::vector<uint32_t>& out = pieces_[t];
+  for_each_piece_on_threads(pool, pieces_.size(), [&](size_t p) {
+    std::vector<uint32_t>& out = pieces_[p];
     size_t used = 0;
     constexpr size_t kRuns = 64;
     SlotRun runs[kRuns];
-    const auto [lo, hi] = slots_of_thread(pool, n, t);
-    for (size_t i = lo; i < hi; ++i) {
+    for (size_t i = piece_first_[p]; i < piece_first_[p + 1]; ++i) {
       const int a = s.type[i];
       const int32_t bi = s.body[i];
       const CellCoords at = cell_coords(grid_.cell_of[i], cells);
@@ -579,27 +591,36 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
       }
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global in join_parts
     }
-    part_used_[t] = used;
-  };
-  run_on_threads(pool, build_part);
-  join_parts(n, parts, s, false, pool);
+    part_used_[p] = used;
+  });
+  join_parts(n, s, false, pool);
 }
 
-void VerletList::size_pieces(size_t n, int parts, ThreadPool* pool) {
-  // Each piece sized before the build for its thread's slots, from the last build's list over the same slots
-  // plus a tenth. A piece that grew during the build held its old and new arrays at once (a vector's
-  // reallocation copies), and after the pair loop's measured-rate split moves far (a disturbed stretch of a
-  // shared host) one piece needs most of the list: 30-40 B per sphere at 10^6 spheres, one suspect for the
-  // run-dependent peak on two threads there (docs/performance.md: not all of it). The old array is freed
-  // before the new one is allocated (the build overwrites it), and a piece more than a quarter larger than its
-  // part gives its memory back (reallocating costs a page-faulted pass over the piece: ~1% of a rebuild
-  // interval at 10^6 spheres, if it happened at each).
+void VerletList::lay_out_pieces(size_t n, const ThreadPool* pool) {
+  // Fixed by n and the thread count, not by the pair loop's measured-rate split: a piece's size then follows
+  // only the list's (with the split's slots, the sizes moved with the split and pieces were reallocated at
+  // most builds, 0.1-0.2 ms each at 32000 spheres on two threads).
+  const size_t threads = pool ? static_cast<size_t>(pool->size()) : 1;
+  const size_t per_thread = threads == 1 ? 1 : std::clamp<size_t>(n / (threads * kLeastPieceSlots), 1, kPiecesPerThread);
+  const size_t parts = threads * per_thread;
   pieces_.resize(parts);
+  part_used_.assign(parts, 0);
+  piece_first_.resize(parts + 1);
+  for (size_t p = 0; p <= parts; ++p) piece_first_[p] = n * p / parts;
+}
+
+void VerletList::size_pieces(size_t n) {
+  // Each piece sized before the build for its slots, from the last build's list over the same slots plus a
+  // tenth (and kPieceSlack). A piece that grew during the build held its old and new arrays at once (a vector's reallocation
+  // copies): at 10^6 spheres the list is the largest array there is. The old array is freed before the new
+  // one is allocated (the build overwrites it), and a piece more than a quarter larger than its part gives its
+  // memory back (reallocating costs a page-faulted pass over the piece: ~1% of a rebuild interval at 10^6
+  // spheres, if it happened at each).
   if (offsets_.size() != n + 1) return;  // no earlier build of this size: reserve_for_uniform_density's sizes
-  for (int t = 0; t < parts; ++t) {
-    const auto [lo, hi] = slots_of_thread(pool, n, t);
-    const size_t want = static_cast<size_t>(1.1 * static_cast<double>(offsets_[hi] - offsets_[lo])) + 1024;
-    std::vector<uint32_t>& piece = pieces_[t];
+  for (size_t p = 0; p < pieces_.size(); ++p) {
+    const size_t lo = piece_first_[p], hi = piece_first_[p + 1];
+    const size_t want = static_cast<size_t>(1.1 * static_cast<double>(offsets_[hi] - offsets_[lo])) + kPieceSlack;
+    std::vector<uint32_t>& piece = pieces_[p];
     if (piece.capacity() >= want && piece.capacity() <= want + want / 4) continue;
     std::vector<uint32_t>().swap(piece);
     piece.resize(want);
@@ -612,7 +633,7 @@ size_t VerletList::list_bytes() const {
   return bytes;
 }
 
-void VerletList::reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts) {
+void VerletList::reserve_for_uniform_density(const std::vector<size_t>& per_type, double box) {
   // Pairs within the list ranges of a uniform fluid at the mean density, plus a tenth (same-body pairs are
   // counted too, which only overestimates). Without it the list grows during the first builds, and each growth
   // holds the old and the new array at once: at a million spheres the largest moment of the run.
@@ -624,13 +645,13 @@ void VerletList::reserve_for_uniform_density(const std::vector<size_t>& per_type
       const double r = std::sqrt(list_cut2_[a * ntypes_ + b]);
       pairs += 0.5 * static_cast<double>(per_type[a]) * static_cast<double>(per_type[b]) / volume * kFourThirdsPi * r * r * r;
     }
-  const size_t per_part = static_cast<size_t>(std::min(1.1 * pairs / parts, 4294967295.0)) + 1024;
+  const double parts = static_cast<double>(pieces_.size());  // as lay_out_pieces laid them out
+  const size_t per_part = static_cast<size_t>(std::min(1.1 * pairs / parts, 4294967295.0)) + kPieceSlack;
   auto presize = [per_part](std::vector<uint32_t>& piece) {
     if (piece.size() >= per_part) return;
     piece.reserve(per_part);
     piece.resize(per_part);
   };
-  pieces_.resize(parts);
   for (std::vector<uint32_t>& piece : pieces_) presize(piece);
 }
 

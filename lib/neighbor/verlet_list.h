@@ -56,9 +56,9 @@ class VerletList {
   // True when every pair is listed under its lower slot (no size classes at the last build): then the pairs of
   // spheres i >= s only touch slots >= s.
   bool lower_slot_first() const { return !by_class_; }
-  // The list stays in the pieces that its building threads wrote, one per thread (joining them into one array
-  // would hold a second copy of all but the first at once): piece p lists the neighbours of spheres
-  // [first, end), entry k of offsets()'s numbering at nbr[k - base].
+  // The list stays in the pieces that its building threads wrote, several per thread (joining them into one
+  // array would hold a second copy of all but the first at once): piece p lists the neighbours of spheres
+  // [first, end), entry k of offsets()'s numbering at nbr[k - base]; the pieces tile the slots in order.
   struct Piece {
     size_t first, end;
     const uint32_t* nbr;
@@ -105,10 +105,12 @@ class VerletList {
   // The smallest list range when the scene's ranges call for size classes, else 0.
   double size_class_range(const std::vector<size_t>& per_type) const;
   void build_by_class(const SphereCoords& s, double box, ThreadPool* pool, const std::vector<size_t>& per_type);
-  // Makes the per-thread pieces' offsets global; checks every sphere's neighbour count unless degrees_bounded.
-  void join_parts(size_t n, int parts, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
-  void reserve_for_uniform_density(const std::vector<size_t>& per_type, double box, int parts);
-  void size_pieces(size_t n, int parts, ThreadPool* pool);
+  // Makes the pieces' offsets global; checks every sphere's neighbour count unless degrees_bounded.
+  void join_parts(size_t n, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
+  // The pieces' slots for n spheres on the pool's threads: an even split into a few dozen per thread.
+  void lay_out_pieces(size_t n, const ThreadPool* pool);
+  void reserve_for_uniform_density(const std::vector<size_t>& per_type, double box);
+  void size_pieces(size_t n);
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g, ThreadPool* pool) const;
   bool needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, double next_allowed,
                               ThreadPool* pool) const;
@@ -122,8 +124,8 @@ class VerletList {
   mutable CellScratch cell_scratch_;
 
   std::vector<uint32_t> offsets_;
-  std::vector<std::vector<uint32_t>> pieces_;  // piece t: spheres [piece_first_[t], piece_first_[t + 1])
-  std::vector<size_t> piece_first_, part_used_;
+  std::vector<std::vector<uint32_t>> pieces_;  // piece p: spheres [piece_first_[p], piece_first_[p + 1])
+  std::vector<size_t> piece_first_, part_used_;  // part_used_[p]: the entries piece p holds
   CellGrid grid_;
   std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;

@@ -60,22 +60,29 @@ void ThreadPool::run(const std::function<void(int)>& task) {
   task_ = nullptr;
 }
 
-void ThreadPool::run_chunks(size_t n, const std::function<void(size_t, size_t, int)>& fn) {
+void ThreadPool::run_stealing(uint32_t per_thread, const std::function<void(int, uint32_t, int)>& fn) {
   const int parts = size();
   if (parts == 1) {
+    for (uint32_t c = 0; c < per_thread; ++c) fn(0, c, 0);
+    return;
+  }
+  for (int t = 0; t < parts; ++t) claims_[t].reset(per_thread);
+  run([&](int t) {
+    for (long c; (c = claims_[t].take_front()) >= 0;) fn(t, static_cast<uint32_t>(c), t);
+    for (int u = (t + 1) % parts; u != t; u = (u + 1) % parts)
+      for (long c; (c = claims_[u].take_back()) >= 0;) fn(u, static_cast<uint32_t>(c), t);
+  });
+}
+
+void ThreadPool::run_chunks(size_t n, const std::function<void(size_t, size_t, int)>& fn) {
+  if (size() == 1) {
     if (n > 0) fn(0, n, 0);
     return;
   }
-  for (int t = 0; t < parts; ++t) claims_[t].reset(kChunks);
-  run([&](int t) {
-    auto run_chunk = [&](int owner, long c) {
-      const auto [lo, hi] = range(n, owner);
-      const size_t from = lo + (hi - lo) * c / kChunks, to = lo + (hi - lo) * (c + 1) / kChunks;
-      if (from < to) fn(from, to, t);
-    };
-    for (long c; (c = claims_[t].take_front()) >= 0;) run_chunk(t, c);
-    for (int u = (t + 1) % parts; u != t; u = (u + 1) % parts)
-      for (long c; (c = claims_[u].take_back()) >= 0;) run_chunk(u, c);
+  run_stealing(kChunks, [&](int owner, uint32_t c, int t) {
+    const auto [lo, hi] = range(n, owner);
+    const size_t from = lo + (hi - lo) * c / kChunks, to = lo + (hi - lo) * (c + 1) / kChunks;
+    if (from < to) fn(from, to, t);
   });
 }
 

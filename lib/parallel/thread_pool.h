@@ -49,9 +49,13 @@ class ThreadPool {
   // bounds[0] = 0 <= bounds[1] <= ... <= bounds[size()] = n, one range per thread; called between run()s.
   void prefer_split(const std::vector<size_t>& bounds) { preferred_ = bounds; }
 
+  // fn(owner, c, t) on thread t, once for each chunk c < per_thread of each thread owner's share: a thread takes
+  // its own chunks from the front, then the others' from the back once its own are done (chunk_claim.h).
+  void run_stealing(uint32_t per_thread, const std::function<void(int, uint32_t, int)>& fn);
+
   // fn(lo, hi, t) on thread t for non-empty chunks that cover [0, n) once: each thread's range(n, t) in kChunks
-  // chunks, its own taken from the front, the others' from the back once its own are done (chunk_claim.h). For
-  // passes over independent elements whose per-thread results are exact (integer sums, maxima, flags).
+  // chunks, taken as in run_stealing. For passes over independent elements whose per-thread results are exact
+  // (integer sums, maxima, flags).
   void run_chunks(size_t n, const std::function<void(size_t, size_t, int)>& fn);
   static constexpr uint32_t kChunks = 16;
 

@@ -146,8 +146,9 @@ TEST(VerletList, SizeClassesFindExactlyTheBruteForcePairs) {
   }
 }
 
-// A parallel build leaves the list in one piece per thread, read in place: the pieces must tile the spheres in
-// order and read as the same list as a one-thread build, for the plain grid and for size classes.
+// A parallel build leaves the list in several pieces per thread, read in place, whichever thread built which:
+// the pieces must tile the spheres in order and read as the same list as a one-thread build, for the plain
+// grid and for size classes, and again at a second build (the pieces sized from the first).
 TEST(VerletList, PiecesOfAParallelBuildReadAsTheOneThreadList) {
   const std::vector<double> plain = {1.0, 1.5, 1.5, 1.3}, classes = {2.1, 7.4, 7.4, 12.7};
   for (bool by_class : {false, true}) {
@@ -164,24 +165,27 @@ TEST(VerletList, PiecesOfAParallelBuildReadAsTheOneThreadList) {
       ThreadPool pool(threads);
       VerletList many;
       many.configure(by_class ? classes : plain, 2, 0.3);
-      many.build(c.coords(), box, &pool);
-      ASSERT_EQ(many.piece_count(), static_cast<size_t>(threads));
-      EXPECT_EQ(many.lower_slot_first(), !by_class);
-      ASSERT_EQ(many.offsets(), one.offsets());
-      size_t next = 0;
-      for (size_t p = 0; p < many.piece_count(); ++p) {
-        const VerletList::Piece piece = many.piece(p);
-        EXPECT_EQ(piece.first, next) << "piece " << p;
-        next = piece.end;
-        EXPECT_EQ(piece.base, many.offsets()[piece.first]);
-        for (size_t i = piece.first; i < piece.end; ++i)
-          for (uint32_t k = many.offsets()[i]; k < many.offsets()[i + 1]; ++k) {
-            ASSERT_EQ(piece.nbr[k - piece.base], one.neighbours_of(i)[k - one.offsets()[i]]) << "sphere " << i;
-            ASSERT_EQ(many.neighbours_of(i), piece.nbr + (many.offsets()[i] - piece.base)) << "sphere " << i;
-          }
+      for (int build = 0; build < 2; ++build) {
+        many.build(c.coords(), box, &pool);
+        ASSERT_EQ(many.piece_count() % threads, 0u);
+        ASSERT_GT(many.piece_count(), static_cast<size_t>(threads)) << "one piece per thread: nothing to steal";
+        EXPECT_EQ(many.lower_slot_first(), !by_class);
+        ASSERT_EQ(many.offsets(), one.offsets());
+        size_t next = 0;
+        for (size_t p = 0; p < many.piece_count(); ++p) {
+          const VerletList::Piece piece = many.piece(p);
+          EXPECT_EQ(piece.first, next) << "piece " << p;
+          next = piece.end;
+          EXPECT_EQ(piece.base, many.offsets()[piece.first]);
+          for (size_t i = piece.first; i < piece.end; ++i)
+            for (uint32_t k = many.offsets()[i]; k < many.offsets()[i + 1]; ++k) {
+              ASSERT_EQ(piece.nbr[k - piece.base], one.neighbours_of(i)[k - one.offsets()[i]]) << "sphere " << i;
+              ASSERT_EQ(many.neighbours_of(i), piece.nbr + (many.offsets()[i] - piece.base)) << "sphere " << i;
+            }
+        }
+        EXPECT_EQ(next, c.x.size());
+        EXPECT_GT(many.pair_count(), 1000u);
       }
-      EXPECT_EQ(next, c.x.size());
-      EXPECT_GT(many.pair_count(), 1000u);
     }
   }
 }
@@ -214,8 +218,8 @@ TEST(VerletList, SortAndGridOnSeveralThreadsMatchOneThread) {
 }
 
 // The pair loop's split of the slots between threads follows their measured speeds and can move far between
-// builds; the pieces are resized for the new split before the build, so the list's memory stays close to its
-// size (a piece grown during the build held two copies), and the list is the same.
+// builds; the pieces do not follow it, so the list's memory stays close to its size (a piece grown during the
+// build held two copies), and the list is the same.
 TEST(VerletList, ASplitThatMovesFarKeepsTheListCompact) {
   const double box = 16.0;
   VerletList plain;
@@ -236,12 +240,13 @@ TEST(VerletList, ASplitThatMovesFarKeepsTheListCompact) {
       for (uint32_t k = 0; k < list.offsets()[i + 1] - list.offsets()[i]; ++k)
         ASSERT_EQ(list.neighbours_of(i)[k], plain.neighbours_of(i)[k]) << "sphere " << i;
     // The same spheres each time, so each piece's part is known exactly: a piece holds at most 1.25 x (its
-    // pairs plus a tenth, plus 1024 entries). Kept from the build before, as they were, the pieces would hold
-    // about 1.6x the pairs after the first move (one piece at its old half, the other grown by a quarter past
+    // pairs plus a tenth, plus 64 entries). Pieces laid out by the split and kept from the build before would
+    // hold about 1.6x the pairs after the first move (one at its old half, the other grown by a quarter past
     // its 7/8).
     const double pairs_bytes = static_cast<double>(list.pair_count() * sizeof(uint32_t));
     const double offsets_bytes = static_cast<double>((n + 1) * sizeof(uint32_t));
-    EXPECT_LE(static_cast<double>(list.list_bytes()), 1.25 * (1.1 * pairs_bytes + 2 * 1024 * 4) + offsets_bytes + 64)
+    const double slack_bytes = static_cast<double>(list.piece_count() * 64 * sizeof(uint32_t));
+    EXPECT_LE(static_cast<double>(list.list_bytes()), 1.25 * (1.1 * pairs_bytes + slack_bytes) + offsets_bytes + 64)
         << "split at " << first_share;
   }
 }

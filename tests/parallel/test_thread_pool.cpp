@@ -1,4 +1,4 @@
-// ThreadPool::run_chunks: the chunks cover the range once, whichever thread takes them, and a thread that
+// ThreadPool::run_stealing and run_chunks: every chunk runs once, whichever thread takes them, and a thread that
 // finishes its own share takes the others' (work stealing).
 #include <gtest/gtest.h>
 
@@ -24,6 +24,22 @@ TEST(ThreadPool, ChunksCoverEveryElementOnceOnAnyThreadCount) {
       });
       EXPECT_FALSE(bad_thread) << threads << " threads, n " << n;
       EXPECT_EQ(seen, std::vector<int>(n, 1)) << threads << " threads, n " << n;
+    }
+  }
+}
+
+TEST(ThreadPool, StealingRunsEveryChunkOfEveryOwnerOnce) {
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    for (uint32_t per_thread : {0u, 1u, 7u}) {
+      std::vector<std::atomic<int>> seen(static_cast<size_t>(threads) * per_thread);
+      std::atomic<bool> bad{false};
+      pool.run_stealing(per_thread, [&](int owner, uint32_t c, int t) {
+        if (owner < 0 || owner >= threads || c >= per_thread || t < 0 || t >= threads) bad = true;
+        else ++seen[static_cast<size_t>(owner) * per_thread + c];
+      });
+      EXPECT_FALSE(bad) << threads << " threads, " << per_thread << " per thread";
+      for (size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k].load(), 1) << threads << " threads, chunk " << k;
     }
   }
 }
