@@ -208,11 +208,19 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
       blocks_reached(list, lo, hi, n, ts.spill_blocks, ts.spill_at);
       ts.longest = 0;
       for (size_t i = lo; i < hi; ++i) ts.longest = std::max<size_t>(ts.longest, offsets[i + 1] - offsets[i]);
-      const size_t parts = std::max<size_t>(1, std::min(kChunksPerThread, (hi - lo) / kLeastChunkSpheres));
       ts.chunks.assign(1, lo);
-      for (size_t c = 1; c < parts; ++c)  // by list entries, as the split between threads
-        ts.chunks.push_back(static_cast<size_t>(std::lower_bound(offsets + ts.chunks.back(), offsets + hi,
-                                                                 offsets[lo] + (offsets[hi] - offsets[lo]) * c / parts) - offsets));
+      if (list.piece_count() > static_cast<size_t>(nthreads)) {
+        // The list's own pieces (a few dozen per thread), cut at [lo, hi): a kernel call ends at a piece's end
+        // (run_kernel), and chunks across them made twice the calls, each with its batch flushed and its list
+        // prefetches started afresh (32000 spheres, two threads: the pair loop 3% slower).
+        for (size_t p = 0; p < list.piece_count(); ++p)
+          if (list.piece(p).first > lo && list.piece(p).first < hi) ts.chunks.push_back(list.piece(p).first);
+      } else {
+        const size_t parts = std::max<size_t>(1, std::min(kChunksPerThread, (hi - lo) / kLeastChunkSpheres));
+        for (size_t c = 1; c < parts; ++c)  // by list entries, as the split between threads
+          ts.chunks.push_back(static_cast<size_t>(std::lower_bound(offsets + ts.chunks.back(), offsets + hi,
+                                                                   offsets[lo] + (offsets[hi] - offsets[lo]) * c / parts) - offsets));
+      }
       ts.chunks.push_back(hi);
       ts.steal_at.assign((n >> PairKernelState::kSpillBlockShift) + 1, kNoBlock);
       ts.steal_blocks.clear();  // steal_at is new
