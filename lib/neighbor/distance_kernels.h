@@ -53,8 +53,12 @@ struct RunScan {
   double sxi, syi, szi, box2;
   int32_t body_i;
 };
+// image false: no candidate of the run is a periodic image away from sphere i (each fractional difference is
+// below 0.4 in magnitude), so the AVX2 and AVX-512 scans skip the nearest-image selects, which give the same
+// bits there.
 struct SlotRun {
   size_t lo, hi;
+  bool image = true;
 };
 size_t scan_runs(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out);
 

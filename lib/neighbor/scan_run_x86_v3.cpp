@@ -1,11 +1,13 @@
 // scan_runs() (distance_kernels.h) with AVX2, compiled for x86-64-v3 (CMake sets -march for this file): as
 // scan_run_x86_v4.cpp, four candidates at a time, the accepted slots moved to the front by vpermd
-// (math/compact_table.h) and stored as a whole vector. The same selects and products as run_distances, so
-// the list holds exactly the same pairs.
+// (math/compact_table.h) and stored as a whole vector. The same selects and products as run_distances (the
+// selects skipped where they change no bit), so the list holds exactly the same pairs.
 #include "neighbor/distance_kernels.h"
 
 #if defined(FPK_KERNEL_X86_V3)
 #include <immintrin.h>
+
+#include <type_traits>
 
 #include "math/compact_table.h"
 
@@ -31,16 +33,21 @@ size_t scan_runs_x86_v3(const RunScan& r, const SlotRun* runs, size_t nruns, uin
     return _mm256_blendv_pd(d, _mm256_add_pd(d, one), _mm256_cmp_pd(d, minus_half, _CMP_LT_OQ));
   };
   size_t m = 0;
-  for (size_t run = 0; run < nruns; ++run) {
-    const size_t lo = runs[run].lo, count = runs[run].hi > lo ? runs[run].hi - lo : 0;
+  // One loop per kind of run: with images, or without (SlotRun::image), where the selects change no bit.
+  auto scan = [&](auto images, size_t lo, size_t count) __attribute__((always_inline)) {
     for (size_t k = 0; k < count; k += 4) {
       const size_t base = lo + k;
       const int left = count - k >= 4 ? 4 : static_cast<int>(count - k);
       const __m128i live = _mm_cmpgt_epi32(_mm_set1_epi32(left), lane);
       const __m256i live64 = _mm256_cvtepi32_epi64(live);
-      const __m256d dx = nearest(_mm256_sub_pd(sxi, _mm256_maskload_pd(fx + base, live64)));
-      const __m256d dy = nearest(_mm256_sub_pd(syi, _mm256_maskload_pd(fy + base, live64)));
-      const __m256d dz = nearest(_mm256_sub_pd(szi, _mm256_maskload_pd(fz + base, live64)));
+      __m256d dx = _mm256_sub_pd(sxi, _mm256_maskload_pd(fx + base, live64));
+      __m256d dy = _mm256_sub_pd(syi, _mm256_maskload_pd(fy + base, live64));
+      __m256d dz = _mm256_sub_pd(szi, _mm256_maskload_pd(fz + base, live64));
+      if constexpr (decltype(images)::value) {
+        dx = nearest(dx);
+        dy = nearest(dy);
+        dz = nearest(dz);
+      }
       const __m256d sum =
           _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
       const __m256d r2 = _mm256_mul_pd(sum, box2);
@@ -59,6 +66,11 @@ size_t scan_runs_x86_v3(const RunScan& r, const SlotRun* runs, size_t nruns, uin
       _mm_storeu_si128(reinterpret_cast<__m128i*>(out + m), kept);
       m += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(in)));
     }
+  };
+  for (size_t run = 0; run < nruns; ++run) {
+    const size_t lo = runs[run].lo, count = runs[run].hi > lo ? runs[run].hi - lo : 0;
+    if (runs[run].image) scan(std::true_type{}, lo, count);
+    else scan(std::false_type{}, lo, count);
   }
   return m;
 }

@@ -104,11 +104,12 @@ TEST(VerletList, CellListFindsExactlyTheBruteForcePairs) {
 }
 
 // The simulation keeps its slots in cell order, so the build scans contiguous runs of slots (scan_run, with
-// AVX-512 or AVX2 where the CPU has it): one and two sphere types, against brute force.
+// AVX-512 or AVX2 where the CPU has it): one and two sphere types, against brute force. With 6 and 5 cells per
+// side most runs skip the periodic images (SlotRun::image) and the cells at the faces do not; with 3 all use them.
 TEST(VerletList, CellOrderedRunsFindExactlyTheBruteForcePairs) {
-  for (int ntypes : {1, 2}) {
+  for (int ntypes : {1, 2})
+  for (double box : {11.0, 9.2, 5.6}) {
     const std::vector<double> cut = ntypes == 1 ? std::vector<double>{1.5} : std::vector<double>{1.0, 1.5, 1.5, 1.3};
-    const double box = 11.0;
     Cloud c = random_cloud(900, box, 23);
     if (ntypes == 1) std::fill(c.type.begin(), c.type.end(), 0);
     VerletList list;
@@ -123,9 +124,9 @@ TEST(VerletList, CellOrderedRunsFindExactlyTheBruteForcePairs) {
         got.insert({static_cast<uint32_t>(i), j});
       }
     const std::vector<double> cut4 = ntypes == 1 ? std::vector<double>{1.5, 1.5, 1.5, 1.5} : cut;
-    EXPECT_EQ(got.size(), list.pair_count()) << "a pair is listed twice, types " << ntypes;
+    EXPECT_EQ(got.size(), list.pair_count()) << "a pair is listed twice, types " << ntypes << ", box " << box;
     EXPECT_GT(got.size(), 1000u);
-    EXPECT_EQ(got, brute_force(sorted, box, cut4, 0.3)) << "types " << ntypes;
+    EXPECT_EQ(got, brute_force(sorted, box, cut4, 0.3)) << "types " << ntypes << ", box " << box;
   }
 }
 
