@@ -82,8 +82,9 @@ class PairForces {
     PairKernelState k;
     double busy_seconds = 0.0;  // in the pair loop since the last build, and the list entries it went through
     uint64_t entries = 0;
-    // The thread's spheres in chunks of about equal pair counts, [chunks[c], chunks[c + 1]): the thread takes
-    // them from the front, a thread that has finished its own from the back (claims_).
+    // The thread's spheres in chunks, [chunks[c], chunks[c + 1]): the list's pieces cut to the thread's share
+    // where the list has several per thread, else of about equal pair counts. The thread takes them from the
+    // front, a thread that has finished its own from the back (claims_).
     std::vector<size_t> chunks;
     // The sums of the chunks this thread took from others (their owner writes the same slots directly
     // meanwhile): every one in the steal spill, by blocks as in spill; steal_at is kNoBlock where no block.

@@ -616,11 +616,11 @@ void VerletList::lay_out_pieces(size_t n, const ThreadPool* pool) {
 
 void VerletList::size_pieces(size_t n) {
   // Each piece sized before the build for its slots, from the last build's list over the same slots plus a
-  // tenth (and kPieceSlack). A piece that grew during the build held its old and new arrays at once (a vector's reallocation
-  // copies): at 10^6 spheres the list is the largest array there is. The old array is freed before the new
-  // one is allocated (the build overwrites it), and a piece more than a quarter larger than its part gives its
-  // memory back (reallocating costs a page-faulted pass over the piece: ~1% of a rebuild interval at 10^6
-  // spheres, if it happened at each).
+  // tenth and kPieceSlack. A piece that grew during the build held its old and new arrays at once (a vector's
+  // reallocation copies): at 10^6 spheres the list is the largest array there is. The old array is freed
+  // before the new one is allocated (the build overwrites it), and a piece more than a quarter larger than its
+  // part gives its memory back (reallocating costs a page-faulted pass over the piece: ~1% of a rebuild
+  // interval at 10^6 spheres, if it happened at each).
   if (offsets_.size() != n + 1) return;  // no earlier build of this size: reserve_for_uniform_density's sizes
   for (size_t p = 0; p < pieces_.size(); ++p) {
     const size_t lo = piece_first_[p], hi = piece_first_[p + 1];
