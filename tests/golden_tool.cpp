@@ -1,4 +1,5 @@
-// Prints, or with --regenerate DIR rewrites, the golden state hashes of tests/golden.
+// Prints, or with --regenerate DIR rewrites, the golden state hashes and the pinned set-up bits
+// (setup_bits.txt) of tests/golden.
 // A normal test run never rewrites them.
 #include <cstdio>
 #include <cstring>
@@ -6,6 +7,7 @@
 #include <string>
 
 #include "golden/golden_scenes.h"
+#include "golden/golden_setup.h"
 
 int main(int argc, char** argv) {
   const bool regenerate = argc == 3 && !std::strcmp(argv[1], "--regenerate");
@@ -26,6 +28,19 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
+  }
+  const std::string setup = fpk::test::setup_bits_text(fpk::test::setup_bits(FPK_TEST_DATA_DIR));
+  if (!regenerate) {
+    std::fputs(setup.c_str(), stdout);
+    return 0;
+  }
+  fpk::test::save_portable_checkpoint(std::string(argv[2]) + "/" + fpk::test::kPortableCheckpoint);
+  const std::string path = std::string(argv[2]) + "/setup_bits.txt";
+  std::ofstream out(path);
+  out << setup;
+  if (!out) {
+    std::fprintf(stderr, "fpk_golden: cannot write %s\n", path.c_str());
+    return 1;
   }
   return 0;
 }

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <type_traits>
 
+#include "platform/cpu_features.h"
+
 namespace fpk {
 
 PairRangeKernel pair_kernel_generic(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
@@ -25,10 +27,10 @@ enum class Isa { Generic, X86V3, X86V4 };
 
 Isa best_isa() {
 #if defined(FPK_KERNEL_X86_V4)
-  if (__builtin_cpu_supports("x86-64-v4")) return Isa::X86V4;
+  if (x86_levels().v4) return Isa::X86V4;
 #endif
 #if defined(FPK_KERNEL_X86_V3)
-  if (__builtin_cpu_supports("x86-64-v3")) return Isa::X86V3;
+  if (x86_levels().v3) return Isa::X86V3;
 #endif
   return Isa::Generic;
 }
@@ -100,11 +102,11 @@ PairRangeKernel pair_kernel_for_isa(const char* isa, int uniform_n, bool noise, 
   if (!isa) return nullptr;
   if (std::strcmp(isa, "baseline") == 0) return pair_kernel_generic(uniform_n, noise, one_type, offsets, energy);
 #if defined(FPK_KERNEL_X86_V3)
-  if (std::strcmp(isa, "x86-64-v3") == 0 && __builtin_cpu_supports("x86-64-v3"))
+  if (std::strcmp(isa, "x86-64-v3") == 0 && x86_levels().v3)
     return pair_kernel_x86_v3(uniform_n, noise, one_type, offsets, energy);
 #endif
 #if defined(FPK_KERNEL_X86_V4)
-  if (std::strcmp(isa, "x86-64-v4") == 0 && __builtin_cpu_supports("x86-64-v4"))
+  if (std::strcmp(isa, "x86-64-v4") == 0 && x86_levels().v4)
     return pair_kernel_x86_v4(uniform_n, noise, one_type, offsets, energy);
 #endif
   return nullptr;

@@ -14,8 +14,9 @@
 // pair_noise() (rng/philox.h) and the sums are integers, so the passes change no
 // bit of the result; tests/force/test_pair_kernel.cpp checks that.
 // The includer includes <cmath>, force/pair_kernel.h, math/compact_table.h, math/split_conversions.h,
-// rng/philox.h (for its constants: no function of it may be called here, it would be compiled for this file's
-// instruction set with external linkage) and (for AVX2 and AVX-512) <immintrin.h> before the anonymous namespace.
+// platform/loop_hints.h, rng/philox.h (for its constants: no function of it may be called here, it would be
+// compiled for this file's instruction set with external linkage) and (for AVX2 and AVX-512) <immintrin.h>
+// before the anonymous namespace.
 
 inline void record_bad_pair(fpk::PairKernelState& ts, uint32_t a, uint32_t b, double r, double f) {
   const uint32_t i = a < b ? a : b, j = a < b ? b : a;
@@ -247,7 +248,7 @@ BatchCounts batch_forces(const fpk::PairKernelArgs& a, const Batch& b, size_t m)
   // 64-bit counts: the loop's narrowest type sets its vectorisation factor (one byte or int would make it 32 or
   // 8 pairs per iteration, each double spread over 8 or 2 registers, and the registers spill).
   int64_t heavy = 0, bad = 0;
-#pragma GCC ivdep
+FPK_IVDEP
   for (size_t q = 0; q < m; ++q) {
     const uint32_t i = BI[q], j = BJ[q];
     const fpk::PairCoeff& c = coeff[kOneType ? 0 : BC[q]];

@@ -4,6 +4,7 @@
 #include "force/pair_kernel.h"
 #include "math/compact_table.h"
 #include "math/split_conversions.h"
+#include "platform/loop_hints.h"
 #include "rng/philox.h"  // its constants only: the rounds are written out below
 
 #if defined(FPK_KERNEL_X86_V3)

@@ -218,6 +218,43 @@ double det_cos(double x) {
   return c;
 }
 
+double det_atan(double x) {
+  if (x != x) return x;
+  double a = std::fabs(x);
+  // atan(a) = pi/2 - atan(1/a): the series below then never sees an argument above 1.
+  const bool inverted = a > 1.0;
+  if (inverted) a = 1.0 / a;
+  // atan(a) = 2 atan(a / (1 + sqrt(1 + a^2))), three times: |t| <= tan(pi/32) < 0.0985, where the series'
+  // terms fall by t^2 < 0.0097 each.
+  double t = a;
+  for (int k = 0; k < 3; ++k) t = t / (1.0 + std::sqrt(1.0 + t * t));
+  const double t2 = t * t;
+  // t - t^3/3 + t^5/5 - ... to t^23 (the next term is below 1e-24 of t).
+  double s = 0.0;
+  for (int k = 11; k >= 1; --k) s = ((k % 2 ? -1.0 : 1.0) / (2 * k + 1)) + t2 * s;
+  double r = 8.0 * (t + t * (t2 * s));
+  if (inverted) r = (kPio2_1 - r) + (kPio2_2 + kPio2_3);
+  return std::signbit(x) ? -r : r;  // atan(-0) = -0
+}
+
+double det_atan2(double y, double x) {
+  if (x != x || y != y) return kNaN;
+  constexpr double kPi = 2.0 * kPio2_1, kPiLo = 2.0 * (kPio2_2 + kPio2_3);
+  const double pi_y = std::signbit(y) ? -kPi : kPi, pi_y_lo = std::signbit(y) ? -kPiLo : kPiLo;
+  if (y == 0.0) return std::signbit(x) ? pi_y + pi_y_lo : y;
+  if (std::fabs(x) == kInf && std::fabs(y) == kInf) return (x > 0.0 ? 0.25 : 0.75) * (pi_y + pi_y_lo);
+  if (std::fabs(y) <= std::fabs(x)) {
+    const double a = det_atan(y / x);
+    return x > 0.0 ? a : (pi_y + a) + pi_y_lo;
+  }
+  return (0.5 * pi_y - det_atan(x / y)) + 0.5 * pi_y_lo;
+}
+
+double det_acos(double c) {
+  if (!(c >= -1.0 && c <= 1.0)) return kNaN;
+  return det_atan2(std::sqrt((1.0 - c) * (1.0 + c)), c);
+}
+
 double det_gamma(double x) {
   if (!(x > 0.0)) return x == 0.0 ? 1.0 / x : kNaN;
   if (x > 171.62437695630272) return kInf;

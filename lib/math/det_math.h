@@ -29,6 +29,17 @@ double det_sin(double x);
 double det_cos(double x);
 void det_sincos(double x, double* s, double* c);
 
+// Relative error < 2e-15 (three argument halvings, then the series). atan(+-inf) = +-pi/2, NaN -> NaN.
+double det_atan(double x);
+
+// The angle of (x, y) in [-pi, pi], from det_atan of the smaller ratio; absolute error < 4e-15.
+// (0, 0) gives +-0 or +-pi by the signs of the zeros, as C's atan2; a NaN gives NaN.
+double det_atan2(double y, double x);
+
+// acos(c) in [0, pi] for c in [-1, 1] as det_atan2(sqrt((1 - c)(1 + c)), c), which keeps its accuracy near
+// c = +-1 where acos is steep; absolute error < 4e-15. Outside [-1, 1] or NaN -> NaN.
+double det_acos(double c);
+
 // Gamma(x) for x > 0: relative error < 1e-14 on (0, 50], ~2e-14 up to the
 // overflow point 171.62. Gamma(0) = +inf, x < 0 or NaN -> NaN.
 double det_gamma(double x);

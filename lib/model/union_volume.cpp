@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "io/error.h"
+#include "math/det_math.h"
 #include "theory/quadrature.h"
 
 namespace fpk {
@@ -81,7 +82,8 @@ double disc_union_area(const std::vector<double>& y, const std::vector<double>& 
     const int i = order[k];
     for_neighbours(k, [&](int j) {
       if (dropped[i]) return;
-      const double d = std::hypot(y[j] - y[i], z[j] - z[i]);
+      const double dy = y[j] - y[i], dz = z[j] - z[i];
+      const double d = std::sqrt(dy * dy + dz * dz);
       if (d == 0.0 && rho[i] == rho[j]) {
         if (j < i) dropped[i] = 1;
       } else if (d + rho[i] <= rho[j]) {
@@ -99,7 +101,7 @@ double disc_union_area(const std::vector<double>& y, const std::vector<double>& 
     for_neighbours(k, [&](int j) {
       if (dropped[j] || covered) return;
       const double dy = y[j] - y[i], dz = z[j] - z[i];
-      const double d = std::hypot(dy, dz);
+      const double d = std::sqrt(dy * dy + dz * dz);
       if (!(d < rho[i] + rho[j])) return;
       const double c = (rho[i] * rho[i] + d * d - rho[j] * rho[j]) / (2.0 * rho[i] * d);
       if (c <= -1.0) {
@@ -107,8 +109,8 @@ double disc_union_area(const std::vector<double>& y, const std::vector<double>& 
         return;
       }
       if (c >= 1.0) return;
-      const double half = std::acos(c);
-      double lo = std::atan2(dz, dy) - half;
+      const double half = det_acos(c);
+      double lo = det_atan2(dz, dy) - half;
       if (lo < 0.0) lo += kTwoPi;
       if (lo >= kTwoPi) lo -= kTwoPi;
       const double hi = lo + 2.0 * half;
@@ -124,7 +126,11 @@ double disc_union_area(const std::vector<double>& y, const std::vector<double>& 
     // The uncovered arcs [a, b] of circle i, each adding r (r (b - a) + y (sin b - sin a) - z (cos b - cos a)).
     const double r = rho[i];
     auto arc = [&](double a, double b) {
-      if (b > a) twice_area += r * (r * (b - a) + y[i] * (std::sin(b) - std::sin(a)) - z[i] * (std::cos(b) - std::cos(a)));
+      if (!(b > a)) return;
+      double sa, ca, sb, cb;
+      det_sincos(a, &sa, &ca);
+      det_sincos(b, &sb, &cb);
+      twice_area += r * (r * (b - a) + y[i] * (sb - sa) - z[i] * (cb - ca));
     };
     double at = 0.0;
     for (const auto& c : cover) {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "math/target_clones.h"
+#include "platform/cpu_features.h"
 
 namespace fpk {
 
@@ -96,10 +97,10 @@ using ScanRunsFn = size_t (*)(const RunScan&, const SlotRun*, size_t, uint32_t*)
 
 ScanRunsFn pick_scan_runs() {
 #if defined(FPK_KERNEL_X86_V4)
-  if (__builtin_cpu_supports("x86-64-v4")) return scan_runs_x86_v4;
+  if (x86_levels().v4) return scan_runs_x86_v4;
 #endif
 #if defined(FPK_KERNEL_X86_V3)
-  if (__builtin_cpu_supports("x86-64-v3")) return scan_runs_x86_v3;
+  if (x86_levels().v3) return scan_runs_x86_v3;
 #endif
   return scan_runs_generic;
 }

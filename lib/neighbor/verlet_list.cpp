@@ -8,6 +8,7 @@
 
 #include "force/fixed_point.h"
 #include "io/error.h"
+#include "math/det_math.h"
 #include "neighbor/distance_kernels.h"
 #include "parallel/thread_pool.h"
 
@@ -182,7 +183,7 @@ int VerletList::cells_per_side(double box, size_t n, double range) const {
   // Cells at least `range` wide, but never many more than spheres: a huge, nearly empty box (or a
   // corrupt one) must not allocate gigabytes. Larger cells only add candidates, never drop a pair.
   const double by_range = box / range;
-  const double cap = std::max(3.0, std::ceil(2.0 * std::cbrt(static_cast<double>(n))));
+  const double cap = std::max(3.0, std::ceil(2.0 * det_root(static_cast<double>(n), 3)));
   if (!(by_range >= 0.0)) throw Error("neighbour list: box side " + std::to_string(box) + " is not a positive number");
   const int cells = static_cast<int>(std::min(by_range, cap));
   return cells < 3 ? 0 : cells;  // fewer than 3: a 27-cell stencil would count pairs twice

@@ -7,6 +7,7 @@
 
 #include "io/error.h"
 #include "io/scene_file.h"
+#include "math/det_math.h"
 #include "model/sizes.h"
 #include "sim/simulation.h"
 
@@ -45,7 +46,7 @@ std::string fluid_scene_text(const FluidSpec& s) {
   int side = 1;
   while (side * side * side < total) ++side;
   const double volume = total * (kPi / 6.0) * d3 / s.start_xi;
-  const double spacing = std::max(std::cbrt(volume) / side, *std::max_element(d.begin(), d.end()));
+  const double spacing = std::max(det_root(volume, 3) / side, *std::max_element(d.begin(), d.end()));
   std::ostringstream t;
   t.precision(17);
   t << "# validation fluid: " << s.components.size() << " component(s), one-fluid p* = " << s.p_star << "\n"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "math/det_math.h"
 #include "model/sizes.h"
 #include "theory/hard_sphere_eos.h"
 #include "theory/virial.h"
@@ -14,8 +15,6 @@ namespace fpk {
 namespace validation {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 bool wanted(const SuiteOptions& o, const std::string& s) {
   return o.sections.empty() || std::find(o.sections.begin(), o.sections.end(), s) != o.sections.end();
@@ -56,7 +55,7 @@ void start_near(FluidSpec& s, double xi_theory) { s.start_xi = std::max(0.02, 0.
 
 }  // namespace
 
-double VirialPoint::dev_sigma() const { return (z - z_b4) / std::hypot(z_error, z_b4_error); }
+double VirialPoint::dev_sigma() const { return (z - z_b4) / std::sqrt(z_error * z_error + z_b4_error * z_b4_error); }
 
 double LammpsPoint::dev_sigma() const {
   const double e = std::sqrt(run.xi.stat.error * run.xi.stat.error + xi_lammps_error * xi_lammps_error);
@@ -91,7 +90,7 @@ SuiteResult run_suite(const SuiteOptions& o) {
       e.p_star = p;
       e.run = run_fluid(s);
       e.xi_cs = xi_cs;
-      const double f = std::pow(d_paper / d, 3);
+      const double f = pow_int(d_paper / d, 3);
       e.p_star_paper = p * f;
       e.xi_paper = e.run.xi.stat.mean * f;
       e.xi_cs_paper = theory::cs_packing_fraction(e.p_star_paper);
@@ -142,7 +141,7 @@ SuiteResult run_suite(const SuiteOptions& o) {
       for (double ratio : ratios) {
         if (ratio == 1 && section == 'v') continue;  // the same monodisperse fluid as section x
         // 'v' keeps <d^3> = d^3 of the monodisperse fluid: sigma scales d at fixed n, eps, kT.
-        const double s1 = section == 'x' ? 1.0 : std::cbrt(2.0 / (1.0 + ratio * ratio * ratio));
+        const double s1 = section == 'x' ? 1.0 : det_root(2.0 / (1.0 + ratio * ratio * ratio), 3);
         for (CutoffMode mode : {CutoffMode::PerPair, CutoffMode::Global}) {
           const bool both_modes = o.full ? ratio > 1 : (section == 'x' && ratio == 6);
           if (mode == CutoffMode::Global && !both_modes) continue;
@@ -200,7 +199,7 @@ std::vector<std::string> suite_failures(const SuiteResult& r) {
     if (b.mode != CutoffMode::Global) continue;
     for (const BinaryPoint& pp : r.binary) {
       if (pp.section != b.section || pp.ratio != b.ratio || pp.mode != CutoffMode::PerPair) continue;
-      const double e = std::hypot(pp.run.xi.stat.error, b.run.xi.stat.error);
+      const double e = std::sqrt(pp.run.xi.stat.error * pp.run.xi.stat.error + b.run.xi.stat.error * b.run.xi.stat.error);
       if (!(std::fabs(pp.run.xi.stat.mean - b.run.xi.stat.mean) < 3.0 * e))
         f.push_back(what + fmt(": the cutoff modes disagree, xi %.5f vs %.5f (more than 3 combined error bars)",
                                pp.run.xi.stat.mean, b.run.xi.stat.mean));

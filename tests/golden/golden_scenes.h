@@ -39,4 +39,17 @@ inline std::string golden_hash(const GoldenScene& g) {
   return hex64(sim->state_hash());
 }
 
+// The checkpoint that crosses platforms: hosts_100steps stopped halfway, on two threads, as written on
+// x86-64 (tests/golden/hosts_step50.ckpt). Every platform must write these bytes and resume them to the
+// golden hash (tests/portability/test_checkpoint_portability.cpp).
+inline const char* kPortableCheckpoint = "hosts_step50.ckpt";
+constexpr int kPortableCheckpointStep = 50;
+
+inline void save_portable_checkpoint(const std::string& path) {
+  const GoldenScene g = golden_scenes().back();
+  auto sim = make_sim(g.text.c_str(), g.name.c_str(), 2);
+  sim->run(kPortableCheckpointStep);
+  sim->save_checkpoint(path);
+}
+
 }  // namespace fpk::test

@@ -146,6 +146,49 @@ TEST(DetMath, SinCosSpecialValues) {
   }
 }
 
+TEST(DetMath, AtanMatchesStd) {
+  Sampler s(6);
+  double worst = 0.0;
+  auto check = [&](double x) {
+    worst = std::fmax(worst, rel_err(det_atan(x), std::atan(x)));
+    ASSERT_EQ(det_atan(-x), -det_atan(x)) << x;
+  };
+  for (int i = 0; i < 200000; ++i) check(i % 2 ? s.uniform(-2.0, 2.0) : std::ldexp(s.uniform(0.5, 1.0), i % 120 - 60));
+  for (double x : {1.0, std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 1e-300, 1e300}) check(x);
+  EXPECT_LT(worst, 2e-15);
+}
+
+TEST(DetMath, Atan2MatchesStdInEveryQuadrant) {
+  Sampler s(7);
+  double worst = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double y = s.uniform(-3.0, 3.0), x = i % 7 == 0 ? 1e-9 * s.uniform(-1.0, 1.0) : s.uniform(-3.0, 3.0);
+    worst = std::fmax(worst, std::fabs(det_atan2(y, x) - std::atan2(y, x)));
+  }
+  EXPECT_LT(worst, 4e-15);
+  for (double y : {0.0, -0.0, 1.0, -1.0, kInf, -kInf})
+    for (double x : {0.0, -0.0, 2.0, -2.0, kInf, -kInf}) {
+      EXPECT_NEAR(det_atan2(y, x), std::atan2(y, x), 4e-15) << y << " " << x;
+      EXPECT_EQ(std::signbit(det_atan2(y, x)), std::signbit(std::atan2(y, x))) << y << " " << x;
+    }
+  EXPECT_TRUE(std::isnan(det_atan2(kNaN, 1.0)));
+  EXPECT_TRUE(std::isnan(det_atan2(1.0, kNaN)));
+}
+
+TEST(DetMath, AcosMatchesStdUpToTheEnds) {
+  Sampler s(8);
+  double worst = 0.0;
+  auto check = [&](double c) { worst = std::fmax(worst, std::fabs(det_acos(c) - std::acos(c))); };
+  for (int i = 0; i < 200000; ++i) check(s.uniform(-1.0, 1.0));
+  for (int k = 1; k < 50; ++k) check(1.0 - std::ldexp(1.0, -k)), check(-1.0 + std::ldexp(1.0, -k));
+  EXPECT_LT(worst, 4e-15);
+  EXPECT_EQ(det_acos(1.0), 0.0);
+  EXPECT_NEAR(det_acos(-1.0), 3.14159265358979323846, 4e-16);
+  EXPECT_NEAR(det_acos(0.0), 1.57079632679489661923, 4e-16);
+  EXPECT_TRUE(std::isnan(det_acos(1.0 + 1e-15)));
+  EXPECT_TRUE(std::isnan(det_acos(kNaN)));
+}
+
 TEST(DetMath, GammaKnownValues) {
   const double pi = 3.141592653589793;
   EXPECT_LT(rel_err(det_gamma(0.5), std::sqrt(pi)), 1e-15);

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "io/scene_file.h"
+#include "math/det_math.h"
 #include "model/sizes.h"
 #include "options.h"
 #include "units_display.h"
@@ -62,7 +63,7 @@ void print_templates(const fpk::Scene& sc, const Shown& u) {
     std::string shape;
     if (t.name.rfind("cube", 0) == 0) {
       char buf[96];
-      std::snprintf(buf, sizeof buf, "cube side l = %.6f %s, ", u.length(std::cbrt(t.particle_volume)), u.L.c_str());
+      std::snprintf(buf, sizeof buf, "cube side l = %.6f %s, ", u.length(fpk::det_root(t.particle_volume, 3)), u.L.c_str());
       shape = buf;
     }
     std::printf("     %sparticle volume %.6f %s, size volume s_k = %.6f %s\n", shape.c_str(),
@@ -137,7 +138,7 @@ void print_neighbours_and_memory(const fpk::Simulation& sim) {
   // and, through the periodic boundary, the box's last ones, two slabs one list range thick; with size classes
   // up to every slot.
   const double threads = sim.params().threads;
-  const double side = std::cbrt(o.volume);
+  const double side = fpk::det_root(o.volume, 3);
   const double reached = list.lower_slot_first() ? std::min(1.0, 2.0 * r_list / side) : 1.0;
   const double per_thread = threads > 1 ? threads * reached * ns * 3 * sizeof(int64_t) : 0.0;
   std::printf("memory (estimate, list packed to xi = 0.6): state %s, neighbour list %s, threads' buffers for other shares %s (%d thread(s)); total %s\n",
