@@ -77,6 +77,7 @@ if(FPK_KERNEL_ISA STREQUAL "auto" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD
         COMPILE_OPTIONS "-march=x86-64-v${level};-mtune=generic" COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
       set_property(SOURCE ${PROJECT_SOURCE_DIR}/lib/neighbor/distance_kernels.cpp APPEND PROPERTY
         COMPILE_DEFINITIONS FPK_KERNEL_X86_V${level})
+      list(APPEND FPK_X86_KERNEL_LEVELS ${level})  # tests/platform: the widest the CPU runs is picked
     endif()
   endforeach()
 endif()

@@ -23,7 +23,8 @@ include(GoogleTest)
 
 if(FPK_TEST_SET STREQUAL "platform")
   file(GLOB FPK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/determinism/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/portability/*.cpp)
+       ${CMAKE_CURRENT_SOURCE_DIR}/determinism/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/portability/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/platform/*.cpp)
 else()
   file(GLOB FPK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
   # Fuzz targets and fault drivers are programs of their own (tests/fuzz/tests.cmake, tests/fault/tests.cmake).
@@ -39,6 +40,18 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
   gtest_discover_tests(fpk_tests DISCOVERY_TIMEOUT 300 PROPERTIES TIMEOUT 1800)
 else()
   gtest_discover_tests(fpk_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
+foreach(level ${FPK_X86_KERNEL_LEVELS})
+  target_compile_definitions(fpk_tests PRIVATE FPK_TEST_X86_KERNEL_V${level})
+endforeach()
+# The golden hashes again with the narrower kernels forced (lib/platform/cpu_features.h): every kernel this
+# build has gives the pinned bits on this CPU. A level the CPU lacks runs the next lower one.
+if(FPK_X86_KERNEL_LEVELS)
+  foreach(level baseline x86-64-v3)
+    add_test(NAME golden_with_kernel_${level}
+             COMMAND fpk_tests --gtest_filter=Golden.*:GoldenSetup.*:PortableCheckpoint.*:CpuFeatures.AutoPicks*)
+    set_tests_properties(golden_with_kernel_${level} PROPERTIES ENVIRONMENT FPK_KERNEL_LEVEL=${level} TIMEOUT 900)
+  endforeach()
 endif()
 
 add_executable(fpk_golden golden_tool.cpp)

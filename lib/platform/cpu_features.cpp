@@ -1,5 +1,8 @@
 #include "platform/cpu_features.h"
 
+#include <cstdlib>
+#include <cstring>
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <cpuid.h>
 #endif
@@ -52,8 +55,16 @@ X86Levels read_levels() { return X86Levels(); }
 
 }  // namespace
 
+X86Levels x86_levels_of_this_cpu() { return read_levels(); }
+
 const X86Levels& x86_levels() {
-  static const X86Levels levels = read_levels();
+  static const X86Levels levels = [] {
+    X86Levels l = read_levels();
+    const char* cap = std::getenv("FPK_KERNEL_LEVEL");
+    if (cap && std::strcmp(cap, "baseline") == 0) l.v3 = l.v4 = false;
+    if (cap && std::strcmp(cap, "x86-64-v3") == 0) l.v4 = false;
+    return l;
+  }();
   return levels;
 }
 

@@ -10,7 +10,12 @@ struct X86Levels {
   bool v4 = false;  // x86-64-v4: v3 plus AVX512F, AVX512BW, AVX512CD, AVX512DQ, AVX512VL, and the ZMM state
 };
 
-// Read once per process; all false where the CPU is not x86-64.
+// The levels the kernels may use: read once per process; all false where the CPU is not x86-64. The
+// environment variable FPK_KERNEL_LEVEL=baseline or x86-64-v3 caps them below what the CPU runs (every level
+// gives the same bits; the cap lets one machine verify that for each kernel). Other values are ignored.
 const X86Levels& x86_levels();
+
+// The levels the CPU and OS run, without the cap.
+X86Levels x86_levels_of_this_cpu();
 
 }  // namespace fpk

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "force/pair_kernel.h"
 #include "io/scene_file.h"
 #include "math/det_math.h"
 #include "model/sizes.h"
@@ -186,6 +187,8 @@ int cmd_check(const std::vector<std::string>& args) {
   std::printf("time step: dt = %g %s; recommended %.4g %s (hardest pair at its contact length, omega dt = 0.1)%s\n",
               u.time(sc.params.dt), u.t.c_str(), u.time(sim.recommended_dt()), u.t.c_str(),
               sim.start_relaxation_pending() ? "; the start overlaps: a start-up relaxation runs before step 1" : "");
+  std::printf("pair kernel: %s (the widest this build and CPU run, capped by FPK_KERNEL_LEVEL; every kernel gives "
+              "the same bits)\n", fpk::pair_kernel_isa());
   return kExitOk;
 }
 
