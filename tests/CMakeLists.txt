@@ -35,7 +35,7 @@ target_link_libraries(fpk_tests PRIVATE fillerpack_core GTest::gtest_main)
 target_include_directories(fpk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fpk_tests PRIVATE FPK_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                            FPK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-# Under an emulator everything runs 10 to 50 times slower.
+# An emulator runs a test up to several times slower (and a loaded machine slower still): wider limits there.
 if(CMAKE_CROSSCOMPILING_EMULATOR)
   gtest_discover_tests(fpk_tests DISCOVERY_TIMEOUT 300 PROPERTIES TIMEOUT 1800)
 else()

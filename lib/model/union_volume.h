@@ -14,8 +14,8 @@ namespace fpk {
 double disc_union_area(const std::vector<double>& y, const std::vector<double>& z, const std::vector<double>& rho);
 
 // Union volume of spheres of the given radii (> 0); rel_tol bounds the quadrature error relative to the
-// volume of the largest sphere (so relative to the union volume, it is at most rel_tol). The same bits on every platform:
-// only + - * / sqrt and lib/math's det_ functions.
+// volume of the largest sphere (so relative to the union volume, it is at most rel_tol). The same bits on
+// every platform: only + - * / sqrt and lib/math's det_ functions.
 double sphere_union_volume(const std::vector<Vec3>& centres, const std::vector<double>& radii, double rel_tol = 1e-10);
 double sphere_union_volume(const std::vector<Vec3>& centres, double radius, double rel_tol = 1e-10);
 
