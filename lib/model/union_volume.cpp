@@ -7,7 +7,7 @@
 
 #include "io/error.h"
 #include "math/det_math.h"
-#include "theory/quadrature.h"
+#include "math/quadrature.h"
 
 namespace fpk {
 
@@ -37,10 +37,10 @@ class Slicer {
     return disc_union_area(y_, z_, rho_);
   }
 
-  // GK15 on [a, b] (theory/quadrature.h); err is |K15 - G7|.
+  // GK15 on [a, b] (math/quadrature.h); err is |K15 - G7|.
   double gk15(double a, double b, const std::vector<int>& active, double* err) {
     double g = 0.0;
-    const double k = theory::gauss_kronrod_15([&](double x) { return area(x, active); }, a, b, &g);
+    const double k = gauss_kronrod_15([&](double x) { return area(x, active); }, a, b, &g);
     *err = std::fabs(k - g);
     return k;
   }

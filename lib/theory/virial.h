@@ -14,7 +14,7 @@
 #include <functional>
 #include <vector>
 
-#include "theory/quadrature.h"
+#include "math/quadrature.h"
 
 namespace fpk {
 namespace theory {

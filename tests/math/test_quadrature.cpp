@@ -1,4 +1,4 @@
-#include "theory/quadrature.h"
+#include "math/quadrature.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // Adaptive Gauss-Kronrod quadrature (7-point Gauss, 15-point Kronrod; the QUADPACK QAG scheme with
-// global bisection of the interval of largest error) for setup and analysis, never the time step.
+// global bisection of the interval of largest error) for setup and analysis, never the time step. In lib/math
+// because set-up uses it (the union volumes that give beta p): only + - * / sqrt, the same bits on every CPU.
 //
 // Accuracy: the error estimate of each interval is the QUADPACK one,
 //   err = resasc * min(1, (200 |K15 - G7| / resasc)^1.5),
@@ -18,7 +19,6 @@
 #include <vector>
 
 namespace fpk {
-namespace theory {
 
 using RealFunction = std::function<double(double)>;
 
@@ -47,5 +47,4 @@ QuadResult integrate_to_infinity(const RealFunction& f, double a, const QuadOpti
 // One G7-K15 rule on [a, b]: the Kronrod value; *gauss (if given) gets the Gauss value. For tests.
 double gauss_kronrod_15(const RealFunction& f, double a, double b, double* gauss = nullptr);
 
-}  // namespace theory
 }  // namespace fpk

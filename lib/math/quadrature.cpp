@@ -1,4 +1,4 @@
-#include "theory/quadrature.h"
+#include "math/quadrature.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,6 @@
 #include "io/error.h"
 
 namespace fpk {
-namespace theory {
 
 namespace {
 
@@ -180,5 +179,4 @@ QuadResult integrate_to_infinity(const RealFunction& f, double a, const QuadOpti
   return adapt(g, cuts, opt, &calls);
 }
 
-}  // namespace theory
 }  // namespace fpk
