@@ -25,9 +25,9 @@ unsigned long long xcr0() {
 
 X86Levels read_levels() {
   X86Levels l;
+  // __get_cpuid and __get_cpuid_count return 0 (and leave the registers alone) for a leaf the CPU lacks.
   unsigned a = 0, b = 0, c1 = 0, d = 0;
   if (!__get_cpuid(1, &a, &b, &c1, &d)) return l;
-  // __get_cpuid and __get_cpuid_count return 0 (and leave the registers alone) for a leaf the CPU lacks.
   unsigned b7 = 0, c7 = 0, d7 = 0;
   if (!__get_cpuid_count(7, 0, &a, &b7, &c7, &d7)) return l;
   unsigned c81 = 0;

@@ -21,8 +21,9 @@ namespace fpk::test {
 
 struct SetupBit {
   std::string key;  // "SCENE QUANTITY"
-  uint64_t bits;
-  double value;
+  uint64_t bits;    // the double's bit pattern, or the state hash
+  double value;     // for the reader of setup_bits.txt
+  bool is_hash;
 };
 
 inline uint64_t bits_of(double v) {
@@ -58,10 +59,10 @@ inline std::vector<std::pair<std::string, std::string>> setup_scenes() {
   return scenes;
 }
 
-// name: where a scene's cluster file is looked for (its directory); FPK_TEST_DATA_DIR in the tests.
+// data_dir: where the cluster scene's file is looked for (FPK_TEST_DATA_DIR).
 inline std::vector<SetupBit> setup_bits(const std::string& data_dir) {
   std::vector<SetupBit> out;
-  auto add = [&](const std::string& key, double v) { out.push_back({key, bits_of(v), v}); };
+  auto add = [&](const std::string& key, double v) { out.push_back({key, bits_of(v), v, false}); };
   for (const auto& [name, text] : setup_scenes()) {
     Scene sc = parse_scene(text, data_dir + "/" + name + ".scene");
     for (size_t k = 0; k < sc.system.templates.size(); ++k) {
@@ -72,11 +73,7 @@ inline std::vector<SetupBit> setup_bits(const std::string& data_dir) {
     add(name + " size_volume_mean", sc.size_volume_mean);
     add(name + " beta_p", sc.params.pressure / sc.params.kT);
     add(name + " dt", sc.params.dt);
-    Simulation sim(sc.system, sc.params);
-    const uint64_t h = sim.state_hash();
-    double as_double;
-    std::memcpy(&as_double, &h, sizeof h);
-    out.push_back({name + " state_hash_step0", h, as_double});
+    out.push_back({name + " state_hash_step0", Simulation(sc.system, sc.params).state_hash(), 0.0, true});
   }
   return out;
 }
@@ -85,8 +82,7 @@ inline std::string setup_bits_text(const std::vector<SetupBit>& bits) {
   std::string text = "# SCENE QUANTITY BITS VALUE (tests/golden/golden_setup.h; fpk_golden --regenerate rewrites it)\n";
   char line[256];
   for (const SetupBit& b : bits) {
-    const bool is_hash = b.key.size() > 6 && b.key.compare(b.key.size() - 6, 6, "_step0") == 0;
-    if (is_hash)
+    if (b.is_hash)
       std::snprintf(line, sizeof line, "%s %s -\n", b.key.c_str(), hex64(b.bits).c_str());
     else
       std::snprintf(line, sizeof line, "%s %s %.17g\n", b.key.c_str(), hex64(b.bits).c_str(), b.value);

@@ -35,7 +35,7 @@ bool has_all(const std::set<std::string>& flags, std::initializer_list<const cha
   return true;
 }
 
-TEST(CpuFeatures, LevelsAgreeWithTheKernelsFlags) {
+TEST(CpuFeatures, LevelsAgreeWithLinuxCpuFlags) {
   const std::set<std::string> f = linux_cpu_flags();
   if (f.empty()) GTEST_SKIP() << "/proc/cpuinfo has no flags line";
   // Linux clears avx and the AVX-512 flags where the OS does not save their registers. (LZCNT, which Linux
