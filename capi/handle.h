@@ -12,7 +12,7 @@
 
 #include "fillerpack.h"
 #include "force/pair_forces.h"
-#include "io/error.h"
+#include "math/error.h"
 #include "model/shapes.h"
 #include "model/system.h"
 #include "sim/simulation.h"
@@ -69,6 +69,8 @@ fpk_status guard(const char* fn, F&& body) noexcept {
     last_error().clear();
     return body();
   } catch (const fpk::OverflowError& e) {
+    return fail(FPK_ERR_NUMERIC, std::string(fn) + ": " + e.what());
+  } catch (const fpk::GuardError& e) {
     return fail(FPK_ERR_NUMERIC, std::string(fn) + ": " + e.what());
   } catch (const fpk::IoError& e) {
     return fail(FPK_ERR_IO, std::string(fn) + ": " + e.what());

@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "math/mat3.h"
 #include "math/sym_eigen.h"
 #include "model/initial_config.h"

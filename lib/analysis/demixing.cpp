@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace fpk {
 

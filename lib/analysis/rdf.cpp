@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "analysis/block_average.h"
-#include "io/error.h"
+#include "math/error.h"
 
 namespace fpk {
 

@@ -12,16 +12,12 @@
 #include "force/fixed_point.h"
 #include "force/pair_kernel.h"
 #include "force/pair_law.h"
-#include "io/error.h"
+#include "math/error.h"
 #include "neighbor/verlet_list.h"
 #include "parallel/chunk_claim.h"
 #include "parallel/thread_pool.h"
 
 namespace fpk {
-
-struct OverflowError : Error {
-  using Error::Error;
-};
 
 struct PairInputs {
   SphereCoords coords;                       // world positions r_i = R_body + d_i

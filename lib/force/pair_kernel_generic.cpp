@@ -7,7 +7,6 @@
 #include "platform/loop_hints.h"
 #include "rng/philox.h"  // its constants only: the rounds are written out below
 
-#if 1
 namespace {
 #include "force/pair_kernel_impl.h"
 }  // namespace
@@ -17,4 +16,3 @@ PairRangeKernel pair_kernel_generic(int uniform_n, bool noise, bool one_type, bo
   return kernel_for(uniform_n, noise, one_type, offsets, energy);
 }
 }  // namespace fpk
-#endif

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "io/error.h"
 #include "io/hash.h"
+#include "math/error.h"
 
 namespace fpk {
 namespace {

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <vector>
 
-#include "io/error.h"
 #include "io/text_words.h"
 #include "math/det_math.h"
+#include "math/error.h"
 #include "model/cluster_file.h"
 #include "model/initial_config.h"
 #include "model/random_start.h"

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace fpk {
 

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "math/mat3.h"
 
 namespace fpk {

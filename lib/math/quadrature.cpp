@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace fpk {
 

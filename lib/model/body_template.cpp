@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "math/sym_eigen.h"
 
 namespace fpk {

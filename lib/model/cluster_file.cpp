@@ -5,7 +5,7 @@
 #include <locale>
 #include <sstream>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace fpk {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace fpk {
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "io/error.h"
 #include "math/det_math.h"
+#include "math/error.h"
 #include "rng/philox.h"
 
 namespace fpk {

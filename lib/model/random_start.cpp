@@ -6,7 +6,7 @@
 #include <limits>
 #include <numeric>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "model/initial_config.h"
 
 namespace fpk {

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace fpk {
 

@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "model/convex_hull.h"
 #include "model/union_volume.h"
 

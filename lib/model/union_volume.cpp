@@ -5,8 +5,8 @@
 #include <numeric>
 #include <utility>
 
-#include "io/error.h"
 #include "math/det_math.h"
+#include "math/error.h"
 #include "math/quadrature.h"
 
 namespace fpk {

@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "force/fixed_point.h"
-#include "io/error.h"
 #include "math/det_math.h"
+#include "math/error.h"
 #include "neighbor/distance_kernels.h"
 #include "parallel/thread_pool.h"
 

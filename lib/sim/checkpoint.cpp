@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "io/binary_file.h"
-#include "io/error.h"
+#include "math/error.h"
 #include "sim/simulation.h"
 
 namespace fpk {

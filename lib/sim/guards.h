@@ -19,18 +19,13 @@
 
 #include "force/pair_forces.h"
 #include "integrate/integrator.h"
-#include "io/error.h"
+#include "math/error.h"
 #include "model/system.h"
 #include "neighbor/verlet_list.h"
 #include "parallel/thread_pool.h"
 #include "sim/params.h"
 
 namespace fpk {
-
-// A guard stopped the run. The message is one line: step, quantity, value, limit, remedy.
-struct GuardError : Error {
-  using Error::Error;
-};
 
 constexpr uint64_t kGuardEvery = 10;
 // No temperature or time-step guard before this step: the start-up relaxation of an overlapping start and a

@@ -9,8 +9,8 @@
 
 #include "integrate/exact_sum.h"
 #include "integrate/rigid_rotation.h"
-#include "io/error.h"
 #include "io/hash.h"
+#include "math/error.h"
 #include "model/reduced_pressure.h"
 #include "model/sizes.h"
 #include "parallel/thread_pool.h"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "theory/root_find.h"
 
 namespace fpk {

@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
-#include "io/error.h"
 #include "math/det_math.h"
+#include "math/error.h"
 #include "model/sizes.h"
 
 namespace fpk {

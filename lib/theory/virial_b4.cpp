@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "rng/philox.h"
 
 namespace fpk {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "io/error.h"
 #include "io/scene_file.h"
 #include "math/det_math.h"
+#include "math/error.h"
 #include "model/sizes.h"
 #include "sim/simulation.h"
 

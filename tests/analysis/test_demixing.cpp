@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "analysis/demixing.h"
-#include "io/error.h"
+#include "math/error.h"
 #include "model/initial_config.h"
 
 namespace fpk {

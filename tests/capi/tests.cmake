@@ -1,5 +1,5 @@
 # C ABI tests: C99 host programs against the shared library.
-foreach(name host misuse)
+foreach(name host misuse error_map)
   add_executable(fpk_capi_${name} ${CMAKE_CURRENT_LIST_DIR}/${name}_test.c)
   target_link_libraries(fpk_capi_${name} PRIVATE fillerpack m)
   set_target_properties(fpk_capi_${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
@@ -7,6 +7,7 @@ endforeach()
 add_test(NAME host_c COMMAND fpk_capi_host ${PROJECT_SOURCE_DIR}/tests/golden/hosts_100steps.hash
          ${PROJECT_SOURCE_DIR}/tests/data/hosts.scene)
 add_test(NAME capi_misuse COMMAND fpk_capi_misuse ${PROJECT_SOURCE_DIR}/tests/data/hosts.scene)
+add_test(NAME capi_error_map COMMAND fpk_capi_error_map ${PROJECT_SOURCE_DIR}/tests/data/bad_key.scene)
 set_tests_properties(capi_misuse PROPERTIES ENVIRONMENT "FPK_TEST_TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
 
 # The README's C example, as shipped in examples/c/minimal.c.

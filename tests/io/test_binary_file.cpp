@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "io/binary_file.h"
-#include "io/error.h"
 #include "io/hash.h"
+#include "math/error.h"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "io/error.h"
 #include "io/scene_file.h"
+#include "math/error.h"
 #include "model/sizes.h"
 
 namespace fpk {

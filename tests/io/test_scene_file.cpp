@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "io/error.h"
 #include "io/scene_file.h"
+#include "math/error.h"
 #include "model/sizes.h"
 #include "sim/guards.h"
 

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "io/error.h"
 #include "io/thermo_csv.h"
+#include "math/error.h"
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "io/error.h"
 #include "io/trajectory_xyz.h"
+#include "math/error.h"
 #include "support/test_scenes.h"
 
 namespace {

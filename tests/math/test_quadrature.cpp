@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "theory/root_find.h"
 
 namespace fpk {

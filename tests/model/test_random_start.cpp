@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "io/error.h"
 #include "io/scene_file.h"
+#include "math/error.h"
 #include "model/random_start.h"
 #include "model/shapes.h"
 #include "model/sizes.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "model/cluster_file.h"
 #include "model/convex_hull.h"
 #include "model/shapes.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "model/initial_config.h"
 #include "neighbor/verlet_list.h"
 #include "parallel/thread_pool.h"

@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "io/error.h"
 #include "math/det_math.h"
+#include "math/error.h"
 #include "rng/philox.h"
 
 namespace fpk {

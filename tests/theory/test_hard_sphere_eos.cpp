@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "theory/mansoori_form.h"
 
 namespace fpk {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "io/error.h"
+#include "math/error.h"
 #include "model/sizes.h"
 
 namespace fpk {

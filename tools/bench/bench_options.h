@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace bench {
 

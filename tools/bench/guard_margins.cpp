@@ -9,8 +9,8 @@
 #include <limits>
 #include <string>
 
-#include "io/error.h"
 #include "io/scene_file.h"
+#include "math/error.h"
 #include "sim/compression.h"
 #include "sim/simulation.h"
 

@@ -10,10 +10,10 @@
 #include "bench_measure.h"
 #include "bench_options.h"
 #include "bench_report.h"
-#include "io/error.h"
 #include "io/scene_file.h"
-#include "peak_memory.h"
+#include "math/error.h"
 #include "parallel/memory_policy.h"
+#include "peak_memory.h"
 
 namespace {
 

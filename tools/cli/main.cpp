@@ -7,10 +7,10 @@
 
 #include "commands.h"
 #include "exit_codes.h"
-#include "io/error.h"
+#include "math/error.h"
 #include "options.h"
-#include "usage.h"
 #include "parallel/memory_policy.h"
+#include "usage.h"
 
 namespace {
 

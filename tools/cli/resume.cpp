@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace cli {
 

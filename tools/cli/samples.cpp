@@ -3,7 +3,7 @@
 #include <fstream>
 
 #include "io/binary_file.h"
-#include "io/error.h"
+#include "math/error.h"
 
 namespace cli {
 

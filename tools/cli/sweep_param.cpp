@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "analysis/cube_order.h"
-#include "io/error.h"
 #include "io/scene_file.h"
 #include "io/text_words.h"
+#include "math/error.h"
 #include "model/reduced_pressure.h"
 #include "model/sizes.h"
 #include "options.h"

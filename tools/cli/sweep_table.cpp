@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace cli {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "io/error.h"
+#include "math/error.h"
 
 namespace cli {
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "fuzz_support.h"
-#include "io/error.h"
 #include "io/hash.h"
+#include "math/error.h"
 #include "sim/simulation.h"
 
 namespace {

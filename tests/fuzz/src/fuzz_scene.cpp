@@ -13,8 +13,8 @@
 #include <utility>
 
 #include "fuzz_support.h"
-#include "io/error.h"
 #include "io/scene_file.h"
+#include "math/error.h"
 
 namespace {
 

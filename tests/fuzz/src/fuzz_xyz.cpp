@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "fuzz_support.h"
-#include "io/error.h"
 #include "io/trajectory_xyz.h"
+#include "math/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string& path = fpk_fuzz::scratch_path(".xyz");
