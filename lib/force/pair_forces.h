@@ -9,10 +9,10 @@
 #include <memory>
 #include <vector>
 
-#include "force/fixed_point.h"
 #include "force/pair_kernel.h"
 #include "force/pair_law.h"
 #include "math/error.h"
+#include "math/fixed_point.h"
 #include "neighbor/verlet_list.h"
 #include "parallel/chunk_claim.h"
 #include "parallel/thread_pool.h"

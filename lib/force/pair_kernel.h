@@ -29,7 +29,7 @@ struct PairKernelArgs {
   double box, inv_box;
   uint64_t seed, step;
   double kappa, random_amplitude;
-  // fixed-point scale (force/fixed_point.h)
+  // fixed-point scale (math/fixed_point.h)
   double force_to_fixed, energy_to_fixed, max_pair_force, heavy_pair_force, max_pair_energy;
   // Slots [0, slots); sphere i's loop prefetches the data of slot i + lead (VerletList::first_read_lead; 0: none).
   size_t slots, lead;

@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "math/vec3.h"
+#include "model/params.h"
 #include "model/system.h"
-#include "sim/params.h"
 
 namespace fpk {
 

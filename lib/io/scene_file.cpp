@@ -16,11 +16,10 @@
 #include "model/cluster_file.h"
 #include "model/initial_config.h"
 #include "model/random_start.h"
+#include "model/recommended_dt.h"
 #include "model/reduced_pressure.h"
 #include "model/shapes.h"
 #include "model/sizes.h"
-#include "sim/compression.h"
-#include "sim/guards.h"
 
 namespace fpk {
 

@@ -11,7 +11,8 @@
 #include <string>
 
 #include "io/units.h"
-#include "sim/simulation.h"
+#include "model/params.h"
+#include "model/system.h"
 
 namespace fpk {
 

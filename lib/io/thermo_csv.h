@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "io/units.h"
-#include "sim/simulation.h"
+#include "model/observables.h"
 
 namespace fpk {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <utility>
 
-#include "force/fixed_point.h"
 #include "math/det_math.h"
 #include "math/error.h"
+#include "math/fixed_point.h"
 #include "neighbor/distance_kernels.h"
 #include "parallel/thread_pool.h"
 

@@ -56,24 +56,6 @@ const Params& step_params(const Params& base, const CompressionPlan& plan, uint6
   return scratch;
 }
 
-const char* compression_mode_name(CompressionMode m) {
-  switch (m) {
-    case CompressionMode::Off: return "off";
-    case CompressionMode::Auto: return "auto";
-    case CompressionMode::Ramp: return "ramp";
-  }
-  return "?";
-}
-
-bool parse_compression_mode(const std::string& word, CompressionMode& out) {
-  for (CompressionMode m : {CompressionMode::Off, CompressionMode::Auto, CompressionMode::Ramp})
-    if (word == compression_mode_name(m)) {
-      out = m;
-      return true;
-    }
-  return false;
-}
-
 const CompressionPlan& Simulation::plan_compression_now() {
   if (compression_.planned) return compression_;
   if (sys_.step == 0) relax_start();  // the plan uses the relaxed start's pressure

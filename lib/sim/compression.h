@@ -23,7 +23,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/params.h"
+#include "model/params.h"
 
 namespace fpk {
 
@@ -52,9 +52,5 @@ CompressionPlan plan_compression(const Params& p, double p_start);
 // The parameters one step uses: `base` itself, or a copy with the ramped target pressure. The copy lives in
 // `scratch` (no allocation per step once it holds base's vectors).
 const Params& step_params(const Params& base, const CompressionPlan& plan, uint64_t step, Params& scratch);
-
-// "off", "auto", "ramp"; parse_compression_mode returns false for anything else.
-const char* compression_mode_name(CompressionMode m);
-bool parse_compression_mode(const std::string& word, CompressionMode& out);
 
 }  // namespace fpk

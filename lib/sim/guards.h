@@ -20,10 +20,11 @@
 #include "force/pair_forces.h"
 #include "integrate/integrator.h"
 #include "math/error.h"
+#include "model/params.h"
+#include "model/recommended_dt.h"
 #include "model/system.h"
 #include "neighbor/verlet_list.h"
 #include "parallel/thread_pool.h"
-#include "sim/params.h"
 
 namespace fpk {
 
@@ -44,8 +45,6 @@ constexpr int kTemperatureMinDof = 30;        // fewer degrees of freedom: fluct
 // (docs/performance.md) has NO_SQUISH accurate at dt = 0.02-0.03 with peaks of 1.0-1.4 and more, and its first
 // unstable run at omega dt = 2.23; a lower limit would stop runs that are right.
 constexpr double kOmegaDtMax = 2.0;
-constexpr double kRecommendedOmegaDt = 0.1;   // recommended_dt: omega dt at the contact length
-constexpr double kRecommendedDampingDt = 0.1; // recommended_dt: (kappa / mu) dt
 
 // The closest pair of each pair of sphere types among the neighbour-list pairs inside their cutoff.
 // Because phi = eps (sigma/r)^n is convex and steepening, the largest conservative force and the largest
@@ -80,16 +79,6 @@ ContactScan contacts_from_minima(const std::vector<double>& min_r2, const PairFo
                                  const std::vector<SphereType>& types, double epsilon_scale = 1.0);
 // True if the stiffest contact of scan is beyond the time-step guard's limit for p.dt.
 bool time_step_too_large(const ContactScan& scan, const Params& p);
-
-// The time step recommended for a scene: the hardest pair of sphere types in use at its contact length
-// l_ab = sigma_ab (eps_ab / kT)^(1/n_ab) (where phi = kT, met in every collision), with the reduced mass
-// mu_ab of the two spheres (the smallest effective mass a contact between rigid bodies can have):
-//   k_ab = n_ab (n_ab + 1) kT / l_ab^2,  omega_ab = sqrt(k_ab / mu_ab),
-//   dt = min( kRecommendedOmegaDt / max omega_ab,  kRecommendedDampingDt min mu_ab / kappa ).
-// For sigma = eps = kT = m = 1, n = 12, kappa = 4.5 this is 0.1 / sqrt(312) = 0.00566.
-// Uses only the types that some body contains (every template's, when s.bodies is empty because a
-// simulation holds the bodies in its compact state); throws fpk::Error if the parameters are invalid.
-double recommended_dt(const System& system, const Params& params);
 
 // Every-step guard: throws GuardError if the box side, eta or a body's position, momentum, orientation or
 // angular momentum is not finite, or if the box side is not above 2 x max_cut.

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "analysis/equilibration.h"
-#include "sim/params.h"
+#include "model/params.h"
 
 namespace fpk {
 namespace validation {

@@ -9,9 +9,9 @@
 #include <limits>
 #include <vector>
 
-#include "force/fixed_point.h"
 #include "force/pair_kernel.h"
 #include "force/pair_law.h"
+#include "math/fixed_point.h"
 #include "model/initial_config.h"
 #include "neighbor/verlet_list.h"
 #include "rng/philox.h"

@@ -8,8 +8,8 @@
 
 #include "integrate/exact_sum.h"
 #include "integrate/integrator.h"
+#include "model/params.h"
 #include "parallel/thread_pool.h"
-#include "sim/params.h"
 
 namespace fpk {
 namespace {

@@ -11,6 +11,7 @@
 #include "io/scene_file.h"
 #include "math/error.h"
 #include "model/sizes.h"
+#include "sim/simulation.h"
 
 namespace fpk {
 namespace {

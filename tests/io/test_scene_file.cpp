@@ -10,6 +10,7 @@
 #include "math/error.h"
 #include "model/sizes.h"
 #include "sim/guards.h"
+#include "sim/simulation.h"
 
 namespace fpk {
 namespace {

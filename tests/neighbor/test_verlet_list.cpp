@@ -409,7 +409,7 @@ TEST(VerletList, NoPairOfCellsTwoApartIsMissedWhenCellsAreWiderThanTheListRange)
   expect_no_pair_missed_while_no_rebuild_is_due(25.9, 18);
 }
 
-// The fixed-point bound of force/fixed_point.h needs fewer than kMaxNeighboursPerSphere neighbours per sphere;
+// The fixed-point bound of math/fixed_point.h needs fewer than kMaxNeighboursPerSphere neighbours per sphere;
 // the build skips the exact count only when the cell occupancies rule it out. One sphere with 8200 others on
 // a shell around it must be refused, whether its slots are in cell order or not.
 TEST(VerletList, RefusesASphereWithTooManyNeighbours) {

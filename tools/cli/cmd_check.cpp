@@ -13,6 +13,7 @@
 #include "math/det_math.h"
 #include "model/sizes.h"
 #include "options.h"
+#include "sim/simulation.h"
 #include "units_display.h"
 #include "usage.h"
 

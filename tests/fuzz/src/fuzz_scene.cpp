@@ -15,6 +15,7 @@
 #include "fuzz_support.h"
 #include "io/scene_file.h"
 #include "math/error.h"
+#include "sim/simulation.h"
 
 namespace {
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace fpk {
@@ -48,10 +49,17 @@ struct Params {
   bool compute_energy = false;  // potential energy is only summed when asked for
   CompressionMode compression = CompressionMode::Auto;  // in the checkpoint
   uint64_t compression_steps = 0;  // ramp length in steps; 0 = kCompressionDefaultTaus x tau_p / dt
-  // Issue 7. Neither is in the checkpoint: a restored Simulation has both on (they never change the
-  // trajectory of a run that finishes; the relaxation only ever runs before step 1).
+  // The start-up relaxation and the guard rails. Neither is in the checkpoint: a restored Simulation has both on
+  // (they never change the trajectory of a run that finishes; the relaxation only ever runs before step 1).
   bool start_relaxation = true;  // relax an overlapping start before step 1 (sim/relaxation.h)
   bool guards = true;            // guard rails of the run (sim/guards.h); off: only the box check stays
 };
+
+// "off", "auto", "ramp"; parse_compression_mode returns false for anything else.
+const char* compression_mode_name(CompressionMode m);
+bool parse_compression_mode(const std::string& word, CompressionMode& out);
+
+// The repulsion exponent of sphere types a and b: their n_overrides entry if any, else n.
+int exponent_of(const Params& p, int a, int b);
 
 }  // namespace fpk
