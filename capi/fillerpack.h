@@ -53,7 +53,7 @@ typedef enum fpk_status {
 #define FPK_CUTOFF_PER_PAIR 1 /* r_c,ij = 2 d_ij */
 #define FPK_INTEGRATOR_NO_SQUISH 0 /* velocity Verlet with NO_SQUISH rotation (default) */
 #define FPK_INTEGRATOR_FINCHAM 1   /* the paper's leapfrog with Fincham's implicit quaternion step */
-#define FPK_VOLUME_HULL 0  /* particle volume: the offset hull of SPEC section 3 (l^3 for a cube; the default) */
+#define FPK_VOLUME_HULL 0  /* particle volume: the offset hull (docs/shapes.md; l^3 for a cube; the default) */
 #define FPK_VOLUME_UNION 1 /* particle volume: the union of the spheres (docs/shapes.md) */
 /* Values for fpk_sim_set_compression (docs/scene-format.md, key `compression`). */
 #define FPK_COMPRESSION_OFF 0  /* the barostat targets p_eq from step 1 */
@@ -90,7 +90,7 @@ FPK_API fpk_status fpk_sim_add_cube_template(fpk_sim* sim, int32_t type, int32_t
 /* One of the shape library's templates (docs/shapes.md), of one sphere type: shape is "rod" (k spheres in a
  * line, 2..1000), "platelet_square" (k x k, 2..100), "platelet_hex" (k rings around a centre sphere, 1..100),
  * "tetrahedron" or "octahedron" (surface lattice with k spheres per edge, 2..100); spacing a between
- * neighbouring sites (0 = sigma (beta epsilon)^(1/n)). Its particle volume is the offset hull (SPEC section 3). */
+ * neighbouring sites (0 = sigma (beta epsilon)^(1/n)). Its particle volume is the offset hull (docs/shapes.md). */
 FPK_API fpk_status fpk_sim_add_shape_template(fpk_sim* sim, const char* shape, int32_t type, int32_t k,
                                               double spacing, int32_t* templ);
 /* Any rigid cluster: n_spheres positions (3 n_spheres doubles, any frame) and types. particle_volume is used for

@@ -593,8 +593,8 @@ constexpr size_t kListAhead = 256;
 // eighth sphere prefetches the lines of the eight slots kFirstReadMargin beyond its lead. 10^6 spheres, one
 // thread, with and without in one process (copies of the scene in interleaved rounds, 16 or 10 of 3 s): pair
 // loop 180.4 -> 173.3 and 139.4 -> 132.2 ns per sphere-step (mean of two copies each). The caller turns it off
-// where the data fits in cache (pair_forces.cpp). (Session 8 saw no gain from prefetching the leading cell
-// column's lines; this takes every array that a pair reads, the force sums too.) A prefetch changes no value.
+// where the data fits in cache (pair_forces.cpp). (Prefetching only the leading cell column's lines gained
+// nothing; this takes every array that a pair reads, the force sums too.) A prefetch changes no value.
 constexpr size_t kFirstReadMargin = 64;
 
 // Always inlined: GCC takes a function of nothing but prefetches for one without effect and drops its calls.

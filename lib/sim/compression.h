@@ -1,4 +1,4 @@
-// Compression protocol (issue 7): a ramp of the barostat's target pressure for starts far below it.
+// Compression protocol: a ramp of the barostat's target pressure for starts far below it.
 //
 // A lattice start (the paper's simple cubic 2l superlattice, xi = 0.125 for cubes) sits at about the ideal-gas
 // pressure, two orders of magnitude below p* = 20. Given p_eq at once, the barostat collapses the box within a
@@ -10,7 +10,7 @@
 // with. The equations of motion are those of SPEC section 4 with a time-dependent p_eq; nothing else changes.
 //
 // Modes (Params::compression, scene key `compression`, C ABI fpk_sim_set_compression):
-//   Off:  p_eq from step 1 (the behaviour before issue 7);
+//   Off:  p_eq from step 1 (no ramp);
 //   Auto: the default: ramp when p_0 < kCompressionAutoBelow x p_eq (lattice starts), else as Off;
 //   Ramp: ramp whenever p_0 < p_eq.
 // M is Params::compression_steps, or kCompressionDefaultTaus barostat times (tau_p / dt steps each) when 0.

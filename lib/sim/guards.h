@@ -1,4 +1,4 @@
-// Guard rails of a run (issue 7): cheap checks that stop a run which has gone wrong with a one-line
+// Guard rails of a run: cheap checks that stop a run which has gone wrong with a one-line
 // message naming the quantity, its value, the step and a remedy, before it produces garbage or crashes.
 // The thresholds and why they never trigger in a healthy run are in docs/hard-cases.md.
 //

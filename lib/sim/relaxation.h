@@ -1,4 +1,4 @@
-// Start-up relaxation of overlapping starts (issue 7).
+// Start-up relaxation of overlapping starts.
 //
 // Before step 1 a Simulation looks at the largest conservative pair force of its start. Above
 // kRelaxTriggerForce F0 (F0 = kT / l_min, the fixed-point force unit; 100 F0 at n = 12 is a pair closer than

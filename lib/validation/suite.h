@@ -70,7 +70,7 @@ struct SuiteResult {
 
 SuiteResult run_suite(const SuiteOptions& opt);
 
-// The pass/fail criteria of issue 4, one line each; empty when everything holds.
+// The validation's pass/fail criteria (docs/validation.md), one line each; empty when everything holds.
 std::vector<std::string> suite_failures(const SuiteResult& r);
 
 }  // namespace validation

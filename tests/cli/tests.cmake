@@ -51,13 +51,13 @@ foreach(scene ${FPK_EXAMPLE_SCENES})
   set_tests_properties(cli_example_${name} PROPERTIES PASS_REGULAR_EXPRESSION "packing fraction xi = 0\\.[0-9]+")
 endforeach()
 
-# The short validation against hard-sphere theory (issue 4): exits nonzero when a criterion fails.
+# The short validation against hard-sphere theory: exits nonzero when a criterion fails.
 add_test(NAME validate_quick COMMAND fillerpack_cli validate --quick --threads 1 --csv ${FPK_CLI_WORK}/validation_quick.csv)
 set_tests_properties(validate_quick PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "validation: every criterion holds")
 add_test(NAME validate_help COMMAND fillerpack_cli help validate)
 set_tests_properties(validate_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: fillerpack validate.*--full")
 
-# `fillerpack analyze` (issue 6): a short run's trajectory, constructed trajectories with known answers, errors.
+# `fillerpack analyze`: a short run's trajectory, constructed trajectories with known answers, errors.
 add_test(NAME cli_analyze_help COMMAND fillerpack_cli help analyze)
 set_tests_properties(cli_analyze_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: fillerpack analyze SCENE TRAJ.*--contact")
 if(Python3_Interpreter_FOUND)
@@ -66,7 +66,7 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(cli_analyze PROPERTIES TIMEOUT 60)
 endif()
 
-# Issue 6: live cube <P2> in run, `fillerpack sweep` (two points in parallel, resume, interrupt, d/l, x:K).
+# Live cube <P2> in run, `fillerpack sweep` (two points in parallel, resume, interrupt, d/l, x:K).
 add_test(NAME cli_sweep_help COMMAND fillerpack_cli help sweep)
 set_tests_properties(cli_sweep_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: fillerpack sweep SCENE --param NAME.*d/l.*--resume")
 if(Python3_Interpreter_FOUND)

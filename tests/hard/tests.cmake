@@ -1,4 +1,4 @@
-# Hard cases (issue 7): each runs `fillerpack run` for a few hundred to a thousand steps and checks either the
+# Hard cases: each runs `fillerpack run` for a few hundred to a thousand steps and checks either the
 # finished summary or the designed error message. Outcomes, dt and wall times: docs/robustness.md. The scenes'
 # own `steps` are the full-length versions.
 set(FPK_HARD ${CMAKE_CURRENT_LIST_DIR})

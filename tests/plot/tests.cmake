@@ -1,4 +1,4 @@
-# Smoke test of tools/plot/snapshot.py and plot_sweep.py (issue 6). Debian's matplotlib lives with the system
+# Smoke test of tools/plot/snapshot.py and plot_sweep.py. Debian's matplotlib lives with the system
 # python, so that one is preferred; without matplotlib the test is skipped with the reason printed.
 find_program(FPK_PLOT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT FPK_PLOT_PYTHON)

@@ -1,4 +1,4 @@
-// Compression protocol (issue 7, sim/compression.h): the plan, the ramp, its effect and its checkpoint.
+// Compression protocol (sim/compression.h): the plan, the ramp, its effect and its checkpoint.
 #include <gtest/gtest.h>
 
 #include <algorithm>

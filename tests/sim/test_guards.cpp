@@ -1,4 +1,4 @@
-// Guard rails, start-up relaxation and the recommended time step (issue 7).
+// Guard rails, start-up relaxation and the recommended time step.
 #include <gtest/gtest.h>
 
 #include <cmath>

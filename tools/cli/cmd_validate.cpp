@@ -1,6 +1,6 @@
 // `fillerpack validate`: the validation of SPEC section 7 (lib/validation/suite.h) as tables of simulation
 // against theory, each point with its error bar and its deviation in error bars, a CSV for the plots
-// (tools/plot/plot_validation.py), and a nonzero exit status when a criterion of issue 4 fails.
+// (tools/plot/plot_validation.py), and a nonzero exit status when a criterion of the validation fails.
 #include <cmath>
 #include <cstdio>
 #include <fstream>

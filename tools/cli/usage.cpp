@@ -107,7 +107,7 @@ const char* const kCheckUsage =
 const char* const kValidateUsage =
     "usage: fillerpack validate [--quick | --full] [--section S]... [--threads N] [--seed N] [--csv FILE]\n"
     "\n"
-    "Runs the validation against hard-sphere theory (SPEC section 7, docs/validation.md) and prints each\n"
+    "Runs the validation against hard-sphere theory (docs/validation.md) and prints each\n"
     "point with its error bar and its deviation from theory in error bars:\n"
     "  eos     monodisperse soft spheres, packing fraction against Carnahan-Starling with the exact and\n"
     "          the paper's Barker-Henderson diameter (p* 0.05..1 quick, 0.05..10 full)\n"
@@ -123,7 +123,7 @@ const char* const kValidateUsage =
     "  --seed N       seed of every run (default 2026)\n"
     "  --csv FILE     the table as CSV (default validation.csv), for tools/plot/plot_validation.py\n"
     "\n"
-    "exit status: 0 when every criterion of issue 4 holds (within 0.01 of CS at p* <= 1 and of BMCSL;\n"
+    "exit status: 0 when every criterion of the validation holds (within 0.01 of CS at p* <= 1 and of BMCSL;\n"
     "the virial series and LAMMPS within 3 error bars; cutoff modes agree; per-pair faster at 6:1), 1 if not.\n";
 
 const char* const kAnalyzeUsage =
@@ -180,7 +180,7 @@ const char* const kSweepUsage =
     "\n"
     "parameters (--param NAME):\n"
     "  p_star             the reduced pressure (replaces the scene's p_star, beta_p or pressure); the\n"
-    "                     physical pressure follows from p* with each point's size volumes (SPEC 3)\n"
+    "                     physical pressure follows from p* with each point's size volumes (docs/model.md)\n"
     "  d/l[:TYPE]         BH diameter of the free spheres of sphere type TYPE over the side l of the\n"
     "                     scene's one cube template: TYPE's sigma is scaled (TYPE defaults to the type of\n"
     "                     the only 'body = sphere' line); with p_star in the scene, p* stays fixed\n"
