@@ -68,9 +68,7 @@ fpk_status guard(const char* fn, F&& body) noexcept {
   try {
     last_error().clear();
     return body();
-  } catch (const fpk::OverflowError& e) {
-    return fail(FPK_ERR_NUMERIC, std::string(fn) + ": " + e.what());
-  } catch (const fpk::GuardError& e) {
+  } catch (const fpk::NumericError& e) {  // OverflowError, GuardError
     return fail(FPK_ERR_NUMERIC, std::string(fn) + ": " + e.what());
   } catch (const fpk::IoError& e) {
     return fail(FPK_ERR_IO, std::string(fn) + ": " + e.what());

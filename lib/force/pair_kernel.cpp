@@ -25,14 +25,18 @@ constexpr size_t kPairBatch = 512;
 
 enum class Isa { Generic, X86V3, X86V4 };
 
+// Picked once: pair_kernel_for runs at every step.
 Isa best_isa() {
+  static const Isa isa = [] {
 #if defined(FPK_KERNEL_X86_V4)
-  if (x86_levels().v4) return Isa::X86V4;
+    if (x86_levels().v4) return Isa::X86V4;
 #endif
 #if defined(FPK_KERNEL_X86_V3)
-  if (x86_levels().v3) return Isa::X86V3;
+    if (x86_levels().v3) return Isa::X86V3;
 #endif
-  return Isa::Generic;
+    return Isa::Generic;
+  }();
+  return isa;
 }
 
 }  // namespace

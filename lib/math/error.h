@@ -19,17 +19,20 @@ struct IoError : Error {
   using Error::Error;
 };
 
-// A fixed-point force, torque or virial sum would overflow (force/pair_forces.cpp): the run stops, never wraps.
-// C ABI: FPK_ERR_NUMERIC.
-struct OverflowError : Error {
+// The run stopped because its numbers went wrong; the two kinds below. C ABI: FPK_ERR_NUMERIC.
+struct NumericError : Error {
   using Error::Error;
+};
+
+// A fixed-point force, torque or virial sum would overflow (force/pair_forces.cpp): the run stops, never wraps.
+struct OverflowError : NumericError {
+  using NumericError::NumericError;
 };
 
 // A guard stopped the run (sim/guards.h): a non-finite state, a runaway temperature, a time step too large for
 // the stiffest contact, a collapsed box. The message gives the step, quantity, value, limit and remedy.
-// C ABI: FPK_ERR_NUMERIC.
-struct GuardError : Error {
-  using Error::Error;
+struct GuardError : NumericError {
+  using NumericError::NumericError;
 };
 
 }  // namespace fpk

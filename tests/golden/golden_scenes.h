@@ -33,6 +33,14 @@ inline std::vector<GoldenScene> golden_scenes() {
           {"hosts_100steps", read_text_file(std::string(FPK_TEST_DATA_DIR) + "/hosts.scene"), 100}};
 }
 
+// The hash pinned for scene `name` in `dir` (tests/golden/NAME.hash); "" if the file is missing.
+inline std::string pinned_hash(const std::string& dir, const std::string& name) {
+  std::ifstream in(dir + "/" + name + ".hash");
+  std::string h;
+  in >> h;
+  return h;
+}
+
 inline std::string golden_hash(const GoldenScene& g) {
   auto sim = make_sim(g.text.c_str(), g.name.c_str(), 2);
   sim->run(g.steps);

@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <string>
 
 #include "golden/golden_scenes.h"
@@ -13,10 +12,8 @@ namespace {
 TEST(Golden, StateHashAfterItsStepsMatchesThePinnedValue) {
   for (const test::GoldenScene& g : test::golden_scenes()) {
     const std::string file = std::string(FPK_GOLDEN_DIR) + "/" + g.name + ".hash";
-    std::ifstream in(file);
-    ASSERT_TRUE(in.good()) << "missing golden file " << file;
-    std::string pinned;
-    in >> pinned;
+    const std::string pinned = test::pinned_hash(FPK_GOLDEN_DIR, g.name);
+    ASSERT_FALSE(pinned.empty()) << "missing golden file " << file;
     EXPECT_EQ(test::golden_hash(g), pinned) << "scene " << g.name << " (golden file " << file << ")";
   }
 }

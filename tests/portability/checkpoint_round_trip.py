@@ -5,18 +5,14 @@ resumed runs, and the cross build's uninterrupted run, end in the native uninter
 usage: checkpoint_round_trip.py --native EXE --cross EMULATOR... EXE --scene SCENE --work DIR
 """
 import os
-import re
 import shutil
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cli"))
+from cli_common import fail, fresh_dir, run, state_hash  # noqa: E402
 
 STEPS, HALF = 200, 90
 OPTS = ["--steps", str(STEPS), "--no-thermo", "--no-trajectory", "-q"]
-
-
-def fail(msg):
-    print("FAIL: " + msg)
-    sys.exit(1)
 
 
 def parse(argv):
@@ -37,23 +33,12 @@ def parse(argv):
     return args
 
 
-def run(cmd, prefix, extra=(), expect_rc=0):
-    p = subprocess.run(cmd + ["run", SCENE, "-o", prefix] + OPTS + list(extra), stdout=subprocess.PIPE,
-                       stderr=subprocess.PIPE, text=True, timeout=600)
-    if p.returncode != expect_rc:
-        fail("%s exited %d, expected %d\nstdout:\n%s\nstderr:\n%s" % (" ".join(cmd), p.returncode, expect_rc,
-                                                                      p.stdout, p.stderr))
-    m = re.search(r"state hash ([0-9a-f]{16})", p.stdout)
-    if not m:
-        fail("no state hash from %s:\n%s" % (" ".join(cmd), p.stdout))
-    return m.group(1)
+def run_hash(cmd, prefix, extra=(), expect_rc=0):
+    return state_hash(run(cmd + ["run", SCENE, "-o", prefix] + OPTS + list(extra), expect_rc=expect_rc).stdout)
 
 
 def fresh(name):
-    d = os.path.join(WORK, name)
-    shutil.rmtree(d, ignore_errors=True)
-    os.makedirs(d)
-    return os.path.join(d, "q")
+    return os.path.join(fresh_dir(os.path.join(WORK, name)), "q")
 
 
 def hand_over(src_prefix, dst_prefix):
@@ -66,16 +51,16 @@ native, cross = [os.path.abspath(args["--native"])], args["--cross"]
 SCENE, WORK = os.path.abspath(args["--scene"]), os.path.abspath(args["--work"])
 os.makedirs(WORK, exist_ok=True)
 
-reference = run(native, fresh("native_full"))
-cross_full = run(cross, fresh("cross_full"))
+reference = run_hash(native, fresh("native_full"))
+cross_full = run_hash(cross, fresh("cross_full"))
 if cross_full != reference:
     fail("uninterrupted runs differ: native %s, cross %s" % (reference, cross_full))
 
 for writer, reader, name in ((native, cross, "native_to_cross"), (cross, native, "cross_to_native")):
     first, second = fresh(name + "_writer"), fresh(name + "_reader")
-    run(writer, first, ["--stop-after", str(HALF), "--threads", "2"], expect_rc=3)
+    run_hash(writer, first, ["--stop-after", str(HALF), "--threads", "2"], expect_rc=3)
     hand_over(first, second)
-    resumed = run(reader, second, ["--resume", "--threads", "1"])
+    resumed = run_hash(reader, second, ["--resume", "--threads", "1"])
     if resumed != reference:
         fail("%s: checkpoint at step %d resumed to %s, the uninterrupted run gives %s" % (name, HALF, resumed,
                                                                                         reference))

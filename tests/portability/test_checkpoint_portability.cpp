@@ -22,19 +22,12 @@ std::string read_bytes(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-std::string golden_hosts_hash() {
-  std::ifstream in(std::string(FPK_GOLDEN_DIR) + "/hosts_100steps.hash");
-  std::string h;
-  in >> h;
-  return h;
-}
-
 TEST(PortableCheckpoint, OneWrittenOnX86ResumesToTheGoldenHash) {
   for (int threads : {1, 2}) {
     std::unique_ptr<Simulation> sim = Simulation::load_checkpoint(pinned_path(), threads);
     ASSERT_EQ(sim->system().step, static_cast<uint64_t>(test::kPortableCheckpointStep));
     sim->run(100 - test::kPortableCheckpointStep);
-    EXPECT_EQ(hex64(sim->state_hash()), golden_hosts_hash()) << threads << " threads";
+    EXPECT_EQ(hex64(sim->state_hash()), test::pinned_hash(FPK_GOLDEN_DIR, "hosts_100steps")) << threads << " threads";
   }
 }
 

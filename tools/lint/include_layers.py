@@ -5,8 +5,8 @@ The layers, bottom first (docs/architecture.md); a folder may include its own la
 """
 import pathlib
 import re
-import sys
-import tempfile
+
+import lint_common
 
 LAYERS = ["platform", "math", "rng", "parallel", "model", "neighbor", "force", "integrate", "analysis", "theory",
           "io", "sim", "validation"]
@@ -16,14 +16,6 @@ Usage: include_layers.py [ROOT]     lint the tree at ROOT (default: this script'
 """
 RANK = {d: i for i, d in enumerate(LAYERS)}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
-SUFFIXES = {".h", ".hpp", ".c", ".cc", ".cpp"}
-
-
-def sources(root):
-    for top in ("lib", "capi", "tools"):
-        for p in sorted((root / top).rglob("*")):
-            if p.suffix in SUFFIXES and p.is_file():
-                yield p
 
 
 def resolve(root, path, name):
@@ -38,7 +30,7 @@ def resolve(root, path, name):
 def lint(root):
     root = pathlib.Path(root).resolve()
     problems, graph = [], {}
-    for p in sources(root):
+    for p in lint_common.sources(root, ("lib", "capi", "tools")):
         rel = p.relative_to(root).as_posix()
         text = p.read_text(encoding="utf-8", errors="replace")
         graph[p.resolve()] = []
@@ -92,36 +84,14 @@ def self_test():
         "capi/fillerpack.h": "#pragma once\n",
         "tools/cli/g.cpp": '#include "sim/e.h"\n#include "model/b.h"\n',  # tools may include anything
     }
-    with tempfile.TemporaryDirectory() as d:
-        for name, text in files.items():
-            p = pathlib.Path(d) / name
-            p.parent.mkdir(parents=True, exist_ok=True)
-            p.write_text(text)
-        problems = lint(d)
-    for p in problems:
-        print("  found:", p)
+    problems = lint_common.lint_fixture(files, lint)
     ok = (len(problems) == 3 and any("lib/math/a.h:2" in p for p in problems) and
           any("lib/sim/e.cpp:1" in p for p in problems) and any("cycle" in p for p in problems))
-    print("self-test", "passed" if ok else "FAILED: expected the upward include, the capi include and the cycle")
-    return 0 if ok else 1
-
-
-def main(argv):
-    if len(argv) > 1 and argv[1] in ("-h", "--help"):
-        print(__doc__)
-        return 0
-    if len(argv) > 1 and argv[1] == "--self-test":
-        return self_test()
-    root = argv[1] if len(argv) > 1 else pathlib.Path(__file__).resolve().parents[2]
-    problems = lint(root)
-    for p in problems:
-        print(p)
-    if problems:
-        print(f"{len(problems)} include(s) against the layers " + " < ".join(LAYERS))
-        return 1
-    print("every include of lib/ points down the layers " + " < ".join(LAYERS) + "; no include cycle")
-    return 0
+    return lint_common.self_test_result(ok, "expected the upward include, the capi include and the cycle")
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    lint_common.run(
+        __doc__, lint, self_test,
+        passed=lambda: "every include of lib/ points down the layers " + " < ".join(LAYERS) + "; no include cycle",
+        failed=lambda problems: f"{len(problems)} include(s) against the layers " + " < ".join(LAYERS))

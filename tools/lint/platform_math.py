@@ -14,12 +14,11 @@ Usage: platform_math.py [ROOT]          lint the tree at ROOT (default: this scr
 """
 import pathlib
 import re
-import sys
-import tempfile
+
+import lint_common
 
 SCANNED = ("lib", "capi", "tools")
 EXEMPT = ("lib/theory/", "lib/analysis/")
-SUFFIXES = {".h", ".hpp", ".c", ".cc", ".cpp"}
 ALLOW_MARK = "libm: reporting only"
 
 FUNCTIONS = ("sin cos tan asin acos atan atan2 sinh cosh tanh asinh acosh atanh exp exp2 expm1 log log10 log2 "
@@ -81,11 +80,10 @@ def findings(path, rel):
 def lint(root):
     root = pathlib.Path(root)
     problems = []
-    for top in SCANNED:
-        for path in sorted((root / top).rglob("*")):
-            rel = path.relative_to(root).as_posix()
-            if path.suffix in SUFFIXES and path.is_file() and not rel.startswith(EXEMPT):
-                problems.extend(findings(path, rel))
+    for path in lint_common.sources(root, SCANNED):
+        rel = path.relative_to(root).as_posix()
+        if not rel.startswith(EXEMPT):
+            problems.extend(findings(path, rel))
     return problems
 
 
@@ -105,38 +103,17 @@ def self_test():
         "lib/analysis/u.cpp": "double u(double x) { return std::pow(x, 0.5); }\n",
     }
     expected = 6  # atan2; cbrt; sinf and ::exp; long double; normal_distribution
-    with tempfile.TemporaryDirectory() as d:
-        for name, text in {**bad, **good}.items():
-            p = pathlib.Path(d) / name
-            p.parent.mkdir(parents=True, exist_ok=True)
-            p.write_text(text)
-        problems = lint(d)
-    for p in problems:
-        print("  found:", p)
+    problems = lint_common.lint_fixture({**bad, **good}, lint)
     flagged = {p.split(":")[0] for p in problems}
-    ok = len(problems) == expected and flagged == set(bad)
-    print("self-test", "passed" if ok else f"FAILED: {len(problems)} findings, expected {expected} in {sorted(bad)}")
-    return 0 if ok else 1
-
-
-def main(argv):
-    if len(argv) > 1 and argv[1] in ("-h", "--help"):
-        print(__doc__)
-        return 0
-    if len(argv) > 1 and argv[1] == "--self-test":
-        return self_test()
-    root = argv[1] if len(argv) > 1 else pathlib.Path(__file__).resolve().parents[2]
-    problems = lint(root)
-    for p in problems:
-        print(p)
-    if problems:
-        print(f"{len(problems)} platform-dependent operation(s) in code that may reach a trajectory "
-              f"(exempt: {', '.join(EXEMPT)}; or mark a reporting line with '{ALLOW_MARK}')")
-        return 1
-    print(f"no platform libm, long double or std distribution in {', '.join(SCANNED)} "
-          f"outside {', '.join(EXEMPT)}")
-    return 0
+    return lint_common.self_test_result(len(problems) == expected and flagged == set(bad),
+                                        f"{len(problems)} findings, expected {expected} in {sorted(bad)}")
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    lint_common.run(
+        __doc__, lint, self_test,
+        passed=lambda: f"no platform libm, long double or std distribution in {', '.join(SCANNED)} "
+                       f"outside {', '.join(EXEMPT)}",
+        failed=lambda problems: f"{len(problems)} platform-dependent operation(s) in code that may reach a "
+                                f"trajectory (exempt: {', '.join(EXEMPT)}; or mark a reporting line with "
+                                f"'{ALLOW_MARK}')")
