@@ -83,12 +83,14 @@ interrupted = p.poll() is None
 if interrupted:
     p.send_signal(signal.SIGTERM)
 out_, err_ = p.communicate(timeout=60)
-if interrupted and p.returncode == 143:
+# The point may still finish between the signal and its forwarding; then the sweep says "done" for it.
+if interrupted and p.returncode == 143 and "stopped by the signal, checkpointed" in err_:
     check(not os.path.exists(os.path.join("int", "p_star=3", "run.results.csv")), "an interrupted point has results")
     check("--resume" in err_, "no resume hint:\n" + err_)
     res = run(cmd + ["--resume"])
     check("resumed from its checkpoint" in res.stderr, "the interrupted point did not resume:\n" + res.stderr)
 else:
+    check(p.returncode in (0, 143) and "done in" in err_, "the sweep neither stopped nor finished the point:\n" + err_)
     print("note: the point finished before the signal (rc %d); resume not exercised" % p.returncode)
 got = csv_rows(os.path.join("int", "sweep.csv"))[1][0][-1]
 check(got == ref_hash, "interrupted and resumed sweep ends in %s, the uninterrupted one in %s" % (got, ref_hash))

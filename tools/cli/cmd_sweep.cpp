@@ -236,7 +236,10 @@ class Sweep {
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.started).count();
       fpk::write_text_atomically(p.wall.string(), std::to_string(p.wall_before + secs) + "\n");
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      if (code == kExitOk && fs::exists(p.results)) {
+      // A forwarded signal that lands after the run wrote its (atomic) results, while it exits, kills it
+      // with the default action: the point is finished all the same.
+      const bool signalled = code == 128 + SIGINT || code == 128 + SIGTERM;
+      if ((code == kExitOk || signalled) && fs::exists(p.results)) {
         p.state = Point::State::Done;
         write_table();
         const RunResults r = read_results(p.results.string());
@@ -250,7 +253,7 @@ class Sweep {
           what += buf;
         }
         say(p, what);
-      } else if (code == 128 + SIGINT || code == 128 + SIGTERM) {
+      } else if (signalled) {
         p.state = Point::State::Stopped;
         say(p, "stopped by the signal, checkpointed");
       } else {
