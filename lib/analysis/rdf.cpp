@@ -186,40 +186,62 @@ RdfResult RdfAccumulator::result(size_t blocks) const {
   return r;
 }
 
-double rdf_first_minimum(const RdfResult& rdf, const RdfCurve& curve, int smooth) {
+RdfShell rdf_first_shell(const RdfResult& rdf, const RdfCurve& curve, int smooth) {
   const int n = static_cast<int>(curve.g.size());
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (n < 3 || rdf.r.size() != curve.g.size()) return nan;
+  RdfShell out;
+  out.r_min = std::numeric_limits<double>::quiet_NaN();
+  if (rdf.r.size() != curve.g.size()) return out;
   smooth = std::max(0, smooth);
-  std::vector<double> s(n, nan);
+  std::vector<double> s(n, out.r_min), thr(n, 1e-6);
   for (int k = 0; k < n; ++k) {
-    double sum = 0.0;
+    double sum = 0.0, err = 0.0;
     int cnt = 0;
     for (int j = std::max(0, k - smooth); j <= std::min(n - 1, k + smooth); ++j)
-      if (std::isfinite(curve.g[j])) sum += curve.g[j], ++cnt;
-    if (cnt > 0) s[k] = sum / cnt;
+      if (std::isfinite(curve.g[j])) {
+        sum += curve.g[j];
+        if (std::isfinite(curve.g_err[j])) err += curve.g_err[j];
+        ++cnt;
+      }
+    if (cnt == 0) continue;
+    s[k] = sum / cnt;
+    thr[k] = std::max(1e-6, 2.0 * err / cnt / std::sqrt(static_cast<double>(cnt)));
   }
-  // The first peak: the first local maximum above 1 (the first shell), not the global maximum, which in a
-  // crystal can be a later shell.
-  int peak = -1;
-  for (int k = 1; k + 1 < n && peak < 0; ++k)
-    if (std::isfinite(s[k]) && s[k] > 1.0 && s[k] >= s[k - 1] && s[k] > s[k + 1]) peak = k;
-  if (peak < 0) return nan;
-  for (int k = peak + 1; k + 1 < n; ++k)
-    if (std::isfinite(s[k]) && s[k] < s[k - 1] && s[k] <= s[k + 1]) return rdf.r[k];
-  return nan;
+  int top = -1, low = -1;
+  for (int k = 0; k < n; ++k) {
+    if (!std::isfinite(s[k])) continue;
+    if (low < 0) {  // on the first peak
+      if (top < 0) {
+        if (s[k] > 1.0) top = k;
+      } else if (s[k] > s[top]) {
+        top = k;
+      } else if (s[k] < s[top] - thr[top]) {
+        low = k;
+      }
+    } else if (s[k] < s[low]) {
+      low = k;
+    } else if (s[k] > s[low] + thr[low]) {
+      out.min_bin = low;
+      out.r_min = rdf.r[low];
+      break;
+    }
+  }
+  if (top < 0) return out;
+  const int stop = out.min_bin >= 0 ? out.min_bin : n;
+  for (int k = 0; k < stop; ++k)
+    if (std::isfinite(curve.g[k]) && (out.peak < 0 || curve.g[k] > curve.g[out.peak])) out.peak = k;
+  return out;
 }
 
-double coordination_at(const RdfResult& rdf, const RdfCurve& curve, double r) {
-  const size_t n = curve.n_ab.size();
+double value_at_edges(const RdfResult& rdf, const std::vector<double>& per_edge, double r) {
+  const size_t n = per_edge.size();
   if (n == 0 || rdf.r_hi.size() != n) return std::numeric_limits<double>::quiet_NaN();
   if (r <= 0.0) return 0.0;
-  if (r >= rdf.r_hi[n - 1]) return curve.n_ab[n - 1];
-  // n_ab[k] is the count within r_hi[k]; n = 0 at r = 0.
+  if (r >= rdf.r_hi[n - 1]) return per_edge[n - 1];
+  // per_edge[k] is the value within r_hi[k]; 0 at r = 0.
   size_t k = 0;
   while (k < n && rdf.r_hi[k] < r) ++k;
-  const double x0 = k == 0 ? 0.0 : rdf.r_hi[k - 1], y0 = k == 0 ? 0.0 : curve.n_ab[k - 1];
-  const double x1 = rdf.r_hi[k], y1 = curve.n_ab[k];
+  const double x0 = k == 0 ? 0.0 : rdf.r_hi[k - 1], y0 = k == 0 ? 0.0 : per_edge[k - 1];
+  const double x1 = rdf.r_hi[k], y1 = per_edge[k];
   return y0 + (y1 - y0) * (r - x0) / (x1 - x0);
 }
 

@@ -80,13 +80,26 @@ class RdfAccumulator {
   size_t open_count_ = 0, chunk_len_ = 1;
 };
 
-// Position (bin centre) of the first minimum of g after its first peak: the usual contact or first-shell
-// distance. g is first smoothed by a running mean over `smooth` bins either side; the first peak is the
-// first local maximum above 1, the minimum the first later bin lower than the one before and not higher
-// than the one after. Returns NaN if there is no such peak or minimum.
-double rdf_first_minimum(const RdfResult& rdf, const RdfCurve& curve, int smooth = 1);
+// The first coordination shell of a noisy g(r): its first peak and first minimum, with hysteresis so that
+// noise is not taken for structure. g is smoothed by a running mean over +-smooth bins; a change counts when it
+// exceeds twice the standard error of the smoothed value (the bins' block errors / sqrt(window)), or 1e-6 where
+// the errors are zero or unknown. The first peak is the highest smoothed g from where it first exceeds 1 until
+// it has dropped significantly (the first shell, not the global maximum, which in a crystal can be a later
+// shell); the first minimum is the lowest smoothed g after that until g has risen significantly. Taking the
+// first local minimum instead would, in a small sample, often find a noise dip inside the peak.
+struct RdfShell {
+  int peak = -1;     // bin of the first peak: the highest raw g below the first minimum; -1: g never above 1
+  int min_bin = -1;  // bin of the first minimum; -1: g does not rise again significantly below r_max
+  double r_min;      // the first minimum's bin centre, the usual contact distance; NaN without one
+};
+RdfShell rdf_first_shell(const RdfResult& rdf, const RdfCurve& curve, int smooth);
 
-// Coordination number n_ab at distance r (linear interpolation of n_ab between bin edges; 0 below r_hi[0]).
-double coordination_at(const RdfResult& rdf, const RdfCurve& curve, double r);
+// A per-edge quantity (n_ab, n_ba or their errors) at distance r: linear interpolation between the bin edges
+// r_hi, from 0 at r = 0; NaN if the sizes do not match the bins.
+double value_at_edges(const RdfResult& rdf, const std::vector<double>& per_edge, double r);
+// Coordination number n_ab at distance r.
+inline double coordination_at(const RdfResult& rdf, const RdfCurve& curve, double r) {
+  return value_at_edges(rdf, curve.n_ab, r);
+}
 
 }  // namespace fpk

@@ -117,9 +117,15 @@ TEST(RdfLattice, SimpleCubicFirstPeakAndCoordinationShells) {
   EXPECT_DOUBLE_EQ(g.n_ab[17], 18.0);            // + 12 at sqrt(2) (bin [1.36, 1.44))
   EXPECT_DOUBLE_EQ(g.n_ab[21], 26.0);            // + 8 at sqrt(3) (bin [1.68, 1.76))
   EXPECT_DOUBLE_EQ(coordination_at(r, g, 1.2), 6.0);
-  const double rmin = rdf_first_minimum(r, g, 0);
-  EXPECT_GT(rmin, 1.04);
-  EXPECT_LT(rmin, 1.36);
+  // The first shell: its peak is the bin holding r = 1, its minimum a bin of the gap before sqrt(2).
+  const RdfShell shell = rdf_first_shell(r, g, 0);
+  EXPECT_EQ(shell.peak, static_cast<int>(first));
+  EXPECT_GT(shell.r_min, 1.04);
+  EXPECT_LT(shell.r_min, 1.36);
+  ASSERT_GT(first, 0u);
+  const double mid = 0.5 * (r.r_hi[first - 1] + r.r_hi[first]);
+  EXPECT_NEAR(value_at_edges(r, g.n_ba, mid), 3.0, 1e-12);  // halfway up the first shell's jump from 0 to 6
+  EXPECT_TRUE(std::isnan(value_at_edges(r, std::vector<double>(3, 1.0), 1.2)));  // not one value per bin
 }
 
 TEST(RdfErrors, RejectsBadInput) {

@@ -15,7 +15,6 @@
 #include "options.h"
 #include "sim/simulation.h"
 #include "units_display.h"
-#include "usage.h"
 
 namespace cli {
 
@@ -161,10 +160,6 @@ void print_fixed_point(const fpk::Simulation& sim, const Shown& u) {
 
 int cmd_check(const std::vector<std::string>& args) {
   const CheckOptions opt = parse_check_options(args);
-  if (opt.help) {
-    std::printf("%s", kCheckUsage);
-    return kExitOk;
-  }
   fpk::Scene sc = fpk::load_scene_file(opt.scene);
   if (opt.threads > 0) sc.params.threads = opt.threads;
   const fpk::Simulation sim(sc.system, sc.params);  // throws the scene's first error

@@ -18,7 +18,6 @@
 #include "run_outputs.h"
 #include "run_plan.h"
 #include "samples.h"
-#include "usage.h"
 
 namespace cli {
 
@@ -38,10 +37,6 @@ void save_state(const RunPlan& plan, const fpk::Simulation& sim, RunOutputs& out
 
 int cmd_run(const std::vector<std::string>& args) {
   const RunOptions opt = parse_run_options(args);
-  if (opt.help) {
-    std::printf("%s", kRunUsage);
-    return kExitOk;
-  }
   fpk::Scene sc = fpk::load_scene_file(opt.scene);
   const RunPlan plan = make_run_plan(opt, sc);
 

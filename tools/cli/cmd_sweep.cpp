@@ -32,7 +32,6 @@
 #include "run_plan.h"
 #include "sweep_param.h"
 #include "sweep_table.h"
-#include "usage.h"
 
 namespace cli {
 
@@ -347,10 +346,6 @@ void prepare(const SweepOptions& o, const fs::path& dir, std::vector<Point>& poi
 
 int cmd_sweep(const std::vector<std::string>& args) {
   const SweepOptions o = parse_sweep_options(args);
-  if (o.help) {
-    std::printf("%s", kSweepUsage);
-    return kExitOk;
-  }
   check_sweep_param(o.param);
   const fs::path dir = o.dir.empty() ? fs::path(scene_base_name(o.scene) + "_sweep_" + sanitized(o.param)) : fs::path(o.dir);
   std::vector<Point> points = plan_points(o, dir);

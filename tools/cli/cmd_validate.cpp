@@ -12,44 +12,11 @@
 #include "io/binary_file.h"
 #include "model/sizes.h"
 #include "options.h"
-#include "usage.h"
 #include "validation/suite.h"
 
 namespace cli {
 
 namespace {
-
-struct ValidateOptions {
-  bool help = false, full = false;
-  int threads = 1;
-  uint64_t seed = 2026;
-  std::vector<std::string> sections;
-  std::string csv = "validation.csv";
-};
-
-ValidateOptions parse(const std::vector<std::string>& args) {
-  ValidateOptions o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "-h" || a == "--help") o.help = true;
-    else if (a == "--quick") o.full = false;
-    else if (a == "--full") o.full = true;
-    else if (a == "--threads") o.threads = static_cast<int>(parse_number(a, value(), 1, 1024, "a thread count in 1..1024"));
-    else if (a == "--seed") o.seed = parse_number(a, value(), 0, 1ULL << 62, "a seed in 0..2^62");
-    else if (a == "--csv") o.csv = value();
-    else if (a == "--section") {
-      const std::string s = value();
-      if (s != "eos" && s != "virial" && s != "lammps" && s != "binary")
-        throw UsageError("option --section must be eos, virial, lammps or binary, got '" + s + "'");
-      o.sections.push_back(s);
-    } else throw UsageError("unknown option '" + a + "'");
-  }
-  return o;
-}
 
 const char* mode_name(fpk::CutoffMode m) { return m == fpk::CutoffMode::PerPair ? "per-pair" : "global"; }
 
@@ -130,11 +97,7 @@ std::string csv_text(const fpk::validation::SuiteResult& r) {
 }  // namespace
 
 int cmd_validate(const std::vector<std::string>& args) {
-  const ValidateOptions o = parse(args);
-  if (o.help) {
-    std::printf("%s", kValidateUsage);
-    return kExitOk;
-  }
+  const ValidateOptions o = parse_validate_options(args);
   fpk::validation::SuiteOptions so;
   so.full = o.full;
   so.threads = o.threads;

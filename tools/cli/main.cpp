@@ -1,5 +1,6 @@
-// fillerpack command-line tool: dispatches to the subcommands and turns errors
-// into one-line messages and exit statuses (exit_codes.h).
+// fillerpack command-line tool: dispatches to the subcommands, answers -h / --help for each, and turns
+// errors into one-line messages and exit statuses (exit_codes.h).
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -14,6 +15,21 @@
 
 namespace {
 
+struct Command {
+  const char* name;
+  int (*run)(const std::vector<std::string>& args);
+};
+
+constexpr Command kCommands[] = {{"run", cli::cmd_run},           {"check", cli::cmd_check},
+                                 {"validate", cli::cmd_validate}, {"analyze", cli::cmd_analyze},
+                                 {"sweep", cli::cmd_sweep}};
+
+std::string command_list() {
+  std::string s;
+  for (const Command& c : kCommands) s += (s.empty() ? "" : ", ") + std::string(c.name);
+  return s;
+}
+
 int help(const std::vector<std::string>& args) {
   if (args.empty()) {
     std::printf("%s", cli::kMainUsage);
@@ -21,11 +37,17 @@ int help(const std::vector<std::string>& args) {
   }
   const char* text = cli::usage_of(args[0]);
   if (!text) {
-    std::fprintf(stderr, "fillerpack help: unknown command '%s' (commands: run, check, validate, analyze, sweep)\n", args[0].c_str());
+    std::fprintf(stderr, "fillerpack help: unknown command '%s' (commands: %s)\n", args[0].c_str(),
+                 command_list().c_str());
     return cli::kExitUsage;
   }
   std::printf("%s", text);
   return cli::kExitOk;
+}
+
+// -h or --help anywhere among a subcommand's arguments asks for its usage, whatever else is given.
+bool asks_for_help(const std::vector<std::string>& args) {
+  return std::any_of(args.begin(), args.end(), [](const std::string& a) { return a == "-h" || a == "--help"; });
 }
 
 }  // namespace
@@ -45,13 +67,10 @@ int main(int argc, char** argv) {
       std::printf("fillerpack %s\n", FPK_VERSION_STRING);
       return cli::kExitOk;
     }
-    if (command == "run") return cli::cmd_run(args);
-    if (command == "check") return cli::cmd_check(args);
-    if (command == "validate") return cli::cmd_validate(args);
-    if (command == "analyze") return cli::cmd_analyze(args);
-    if (command == "sweep") return cli::cmd_sweep(args);
-    std::fprintf(stderr, "fillerpack: unknown command '%s' (commands: run, check, validate, analyze, sweep; see 'fillerpack --help')\n",
-                 command.c_str());
+    for (const Command& c : kCommands)
+      if (command == c.name) return asks_for_help(args) ? help({command}) : c.run(args);
+    std::fprintf(stderr, "fillerpack: unknown command '%s' (commands: %s; see 'fillerpack --help')\n", command.c_str(),
+                 command_list().c_str());
     return cli::kExitUsage;
   } catch (const cli::UsageError& e) {
     std::fprintf(stderr, "fillerpack %s: %s (see 'fillerpack help %s')\n", command.c_str(), e.what(), command.c_str());

@@ -1,6 +1,7 @@
 #include "options.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 namespace cli {
@@ -57,6 +58,26 @@ void take_scene(std::string& scene, const std::string& arg) {
 }
 [[noreturn]] void unknown(const std::string& name) { throw UsageError("unknown option '" + name + "'"); }
 
+long long integer_in(Args& a, long long lo, long long hi) {
+  const std::string v = a.value("an integer");
+  char* end = nullptr;
+  errno = 0;
+  const long long x = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno != 0 || x < lo || x > hi)
+    throw UsageError("option " + a.name() + ": '" + v + "' is not an integer in " + std::to_string(lo) + ".." +
+                     std::to_string(hi));
+  return x;
+}
+
+double length_from(const Args& a, const std::string& v) {
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || errno != 0 || !std::isfinite(x) || x <= 0.0)
+    throw UsageError("option " + a.name() + ": '" + v + "' is not a positive length");
+  return x;
+}
+
 }  // namespace
 
 unsigned long long parse_number(const std::string& option, const std::string& text, unsigned long long min,
@@ -75,8 +96,7 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
   while (a.next()) {
     const std::string n = a.name();
     bool repeat = true;  // whether the resume hint repeats this argument
-    if (n == "-h" || n == "--help") { a.no_value(); o.help = true; }
-    else if (n == "--threads") o.threads = threads(a);
+    if (n == "--threads") o.threads = threads(a);
     else if (n == "--steps") o.steps = static_cast<long long>(parse_number(n, a.value("a step count"), 0, kMaxSteps, "a step count >= 0"));
     else if (n == "-o" || n == "--output") o.output = a.value("a file prefix");
     else if (n == "--thermo") o.thermo = a.value("a file name");
@@ -107,7 +127,6 @@ RunOptions parse_run_options(const std::vector<std::string>& args) {
     else take_scene(o.scene, n);
     if (repeat) o.resume_args.insert(o.resume_args.end(), a.raw().begin(), a.raw().end());
   }
-  if (o.help) return o;
   if (o.scene.empty()) throw UsageError("missing SCENE (the scene file to run)");
   if (o.resume && o.no_checkpoint) throw UsageError("options --resume and --no-checkpoint exclude each other");
   if (o.no_thermo && !o.thermo.empty()) throw UsageError("options --thermo and --no-thermo exclude each other");
@@ -123,12 +142,11 @@ CheckOptions parse_check_options(const std::vector<std::string>& args) {
   Args a(args);
   while (a.next()) {
     const std::string n = a.name();
-    if (n == "-h" || n == "--help") { a.no_value(); o.help = true; }
-    else if (n == "--threads") o.threads = threads(a);
+    if (n == "--threads") o.threads = threads(a);
     else if (a.is_option()) unknown(n);
     else take_scene(o.scene, n);
   }
-  if (!o.help && o.scene.empty()) throw UsageError("missing SCENE (the scene file to check)");
+  if (o.scene.empty()) throw UsageError("missing SCENE (the scene file to check)");
   return o;
 }
 
@@ -138,8 +156,7 @@ SweepOptions parse_sweep_options(const std::vector<std::string>& args) {
   bool have_values = false;
   while (a.next()) {
     const std::string n = a.name();
-    if (n == "-h" || n == "--help") { a.no_value(); o.help = true; }
-    else if (n == "--param") o.param = a.value("a parameter name");
+    if (n == "--param") o.param = a.value("a parameter name");
     else if (n == "--values") {
       const std::string list = a.value("a comma-separated list of values");
       have_values = true;
@@ -167,10 +184,63 @@ SweepOptions parse_sweep_options(const std::vector<std::string>& args) {
     else if (a.is_option()) unknown(n);
     else take_scene(o.scene, n);
   }
-  if (o.help) return o;
   if (o.scene.empty()) throw UsageError("missing SCENE (the scene file to sweep)");
   if (o.param.empty()) throw UsageError("missing --param NAME (the parameter to sweep)");
   if (!have_values) throw UsageError("missing --values v1,v2,... (the parameter's values)");
+  return o;
+}
+
+AnalyzeOptions parse_analyze_options(const std::vector<std::string>& args) {
+  AnalyzeOptions o;
+  Args a(args);
+  std::vector<std::string> positional;
+  while (a.next()) {
+    const std::string n = a.name();
+    if (n == "--rmax") o.r_max = length_from(a, a.value("a length"));
+    else if (n == "--bins") o.bins = static_cast<int>(integer_in(a, 1, 100000));
+    else if (n == "--skip") {
+      const std::string v = a.value("a frame count or auto");
+      o.skip = v == "auto" ? -1 : static_cast<long long>(parse_number(n, v, 0, 1ULL << 40, "a frame count or auto"));
+    } else if (n == "--stride") o.stride = integer_in(a, 1, 1LL << 40);
+    else if (n == "--contact") {
+      const std::string v = a.value("a length or auto");
+      o.contact = v == "auto" ? 0.0 : length_from(a, v);
+    } else if (n == "--baseline-samples") o.baseline_samples = integer_in(a, 2, 100000);
+    else if (n == "-o" || n == "--out") o.out = a.value("an output prefix");
+    else if (a.is_option()) unknown(n);
+    else positional.push_back(n);
+  }
+  if (positional.size() < 2) throw UsageError("needs SCENE and TRAJ (the scene file and its trajectory)");
+  if (positional.size() > 2) throw UsageError("too many arguments ('" + positional[2] + "')");
+  o.scene = positional[0];
+  o.trajectory = positional[1];
+  if (o.out.empty()) {
+    const size_t slash = o.trajectory.find_last_of('/');
+    std::string base = slash == std::string::npos ? o.trajectory : o.trajectory.substr(slash + 1);
+    const size_t dot = base.find_last_of('.');
+    if (dot != std::string::npos && dot > 0) base = base.substr(0, dot);
+    o.out = base;
+  }
+  return o;
+}
+
+ValidateOptions parse_validate_options(const std::vector<std::string>& args) {
+  ValidateOptions o;
+  Args a(args);
+  while (a.next()) {
+    const std::string n = a.name();
+    if (n == "--quick") { a.no_value(); o.full = false; }
+    else if (n == "--full") { a.no_value(); o.full = true; }
+    else if (n == "--threads") o.threads = threads(a);
+    else if (n == "--seed") o.seed = parse_number(n, a.value("a seed"), 0, 1ULL << 62, "a seed in 0..2^62");
+    else if (n == "--csv") o.csv = a.value("a file name");
+    else if (n == "--section") {
+      const std::string s = a.value("a section name");
+      if (s != "eos" && s != "virial" && s != "lammps" && s != "binary")
+        throw UsageError("option --section must be eos, virial, lammps or binary, got '" + s + "'");
+      o.sections.push_back(s);
+    } else unknown(n);
+  }
   return o;
 }
 

@@ -1,5 +1,5 @@
-// Command-line options of the subcommands. Parsing only: the values are
-// resolved against the scene (defaults that depend on its step count, file
+// Command-line options of the subcommands, all parsed here by one argument walker (an option's value may
+// follow it or be attached with '='). -h and --help are answered before any of this (main.cpp). Parsing only: the values are resolved against the scene (defaults that depend on its step count, file
 // names from its base name) in run_plan.h.
 #pragma once
 
@@ -17,7 +17,6 @@ struct UsageError : fpk::Error {
 };
 
 struct RunOptions {
-  bool help = false;
   std::string scene;
   int threads = 0;             // 0: the scene's (or the checkpoint's, on resume)
   long long steps = -1;        // -1: the scene's
@@ -38,13 +37,11 @@ struct RunOptions {
 };
 
 struct CheckOptions {
-  bool help = false;
   std::string scene;
   int threads = 0;
 };
 
 struct SweepOptions {
-  bool help = false;
   std::string scene;
   std::string param;               // sweep_param.h
   std::vector<std::string> values; // as given, in order
@@ -56,6 +53,24 @@ struct SweepOptions {
   bool quiet = false;
 };
 
+struct AnalyzeOptions {
+  std::string scene, trajectory, out;  // out: the output prefix; default the trajectory's base name
+  double r_max = 0.0;                  // 0: half the smallest box of the kept frames
+  int bins = 100;
+  long long skip = -1;                 // -1: MSER
+  long long stride = 1;
+  double contact = 0.0;                // 0: the RDFs' first minima
+  long long baseline_samples = 200;
+};
+
+struct ValidateOptions {
+  bool full = false;
+  int threads = 1;
+  uint64_t seed = 2026;
+  std::vector<std::string> sections;  // eos, virial, lammps, binary; empty: all
+  std::string csv = "validation.csv";
+};
+
 // An unsigned decimal in [min, max] for option; what says what was expected. Throws UsageError.
 unsigned long long parse_number(const std::string& option, const std::string& text, unsigned long long min,
                                 unsigned long long max, const char* what);
@@ -64,5 +79,7 @@ unsigned long long parse_number(const std::string& option, const std::string& te
 RunOptions parse_run_options(const std::vector<std::string>& args);
 CheckOptions parse_check_options(const std::vector<std::string>& args);
 SweepOptions parse_sweep_options(const std::vector<std::string>& args);
+AnalyzeOptions parse_analyze_options(const std::vector<std::string>& args);
+ValidateOptions parse_validate_options(const std::vector<std::string>& args);
 
 }  // namespace cli
