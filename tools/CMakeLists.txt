@@ -7,6 +7,7 @@ add_executable(fillerpack_cli
   cli/cmd_check.cpp
   cli/cmd_validate.cpp
   cli/cmd_analyze.cpp
+  cli/analyze_frames.cpp
   cli/progress.cpp
   cli/interrupt.cpp
   cli/samples.cpp
