@@ -52,6 +52,13 @@ if(FPK_X86_KERNEL_LEVELS)
              COMMAND fpk_tests --gtest_filter=Golden.*:GoldenSetup.*:PortableCheckpoint.*:CpuFeatures.AutoPicks*)
     set_tests_properties(golden_with_kernel_${level} PROPERTIES ENVIRONMENT FPK_KERNEL_LEVEL=${level} TIMEOUT 900)
   endforeach()
+  # No code compiled for a wider level can stand in for the baseline's (lib/platform/isa_variant.h).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND AND CMAKE_NM)
+    add_test(NAME isa_variants_share_no_symbols
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/platform/isa_variant_symbols.py ${CMAKE_NM}
+                     pair_forces.cpp.o "$<JOIN:$<TARGET_OBJECTS:fillerpack_core>,|>")
+  endif()
 endif()
 
 add_executable(fpk_golden golden_tool.cpp)

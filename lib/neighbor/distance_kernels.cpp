@@ -1,73 +1,28 @@
 #include "neighbor/distance_kernels.h"
 
-#include <cmath>
 #include <vector>
 
-#include "math/target_clones.h"
-#include "platform/cpu_features.h"
+#include "neighbor/distance_loops.h"
 
 namespace fpk {
 
-#if defined(FPK_KERNEL_X86_V4)
-size_t scan_runs_x86_v4(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out);  // scan_run_x86_v4.cpp
-#endif
-#if defined(FPK_KERNEL_X86_V3)
-size_t scan_runs_x86_v3(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out);  // scan_run_x86_v3.cpp
-#endif
+// The candidate scans written with AVX-512 and AVX2 intrinsics (scan_run_x86_v4.cpp, scan_run_x86_v3.cpp).
+FPK_IF_BUILT_X86_V4(size_t scan_runs_x86_v4(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out);)
+FPK_IF_BUILT_X86_V3(size_t scan_runs_x86_v3(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out);)
 
 namespace {
-// d - round(d) for |d| < 1.5 by selects: vectorises without a rounding instruction.
-inline double nearest_image(double d) {
-  d = d > 0.5 ? d - 1.0 : d;
-  return d < -0.5 ? d + 1.0 : d;
-}
-// floor(t) for |t| < 1e9 (clamped beyond, no overflowing conversion), vectorisable where GCC's floor is not.
-inline double floor_small(double t) {
-  t = t < -1e9 ? -1e9 : (t > 1e9 ? 1e9 : t);
-  const double f = static_cast<double>(static_cast<int32_t>(t));
-  return f > t ? f - 1.0 : f;
-}
 
-}  // namespace
-
-FPK_CLONES
-void list_distances(const double* __restrict x, const double* __restrict y, const double* __restrict z, size_t i,
-                    const uint32_t* __restrict js, size_t count, double box, double inv_box, double* __restrict r2) {
-  const double xi = x[i], yi = y[i], zi = z[i];
-  for (size_t k = 0; k < count; ++k) {
-    const uint32_t j = js[k];
-    double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
-    dx -= box * floor_small(dx * inv_box + 0.5);
-    dy -= box * floor_small(dy * inv_box + 0.5);
-    dz -= box * floor_small(dz * inv_box + 0.5);
-    r2[k] = dx * dx + dy * dy + dz * dz;
-  }
+// The loops of the widest instruction set built that the CPU runs, chosen once.
+const DistanceLoops& loops() {
+  static const DistanceLoops l = FPK_WIDEST_ISA(distance_loops);
+  return l;
 }
-
-FPK_CLONES
-void wrap_fractions(const double* __restrict x, size_t n, double inv_box, double* __restrict out) {
-  for (size_t k = 0; k < n; ++k) {
-    const double s = x[k] * inv_box;
-    out[k] = s - std::floor(s);
-  }
-}
-
-FPK_CLONES
-void run_distances(const double* __restrict fx, const double* __restrict fy, const double* __restrict fz,
-                   size_t count, double sxi, double syi, double szi, double box2, double* __restrict r2) {
-  for (size_t k = 0; k < count; ++k) {
-    const double dx = nearest_image(sxi - fx[k]), dy = nearest_image(syi - fy[k]), dz = nearest_image(szi - fz[k]);
-    r2[k] = (dx * dx + dy * dy + dz * dz) * box2;
-  }
-}
-
-namespace {
 
 size_t scan_run_generic(const RunScan& r, size_t lo, size_t count, uint32_t* out) {
   thread_local std::vector<double> scratch;
   if (scratch.size() < count) scratch.resize(2 * count);
   double* r2 = scratch.data();
-  run_distances(r.fx + lo, r.fy + lo, r.fz + lo, count, r.sxi, r.syi, r.szi, r.box2, r2);
+  loops().run_distances(r.fx + lo, r.fy + lo, r.fz + lo, count, r.sxi, r.syi, r.szi, r.box2, r2);
   size_t m = 0;
   const int32_t* body = r.body + lo;
   if (!r.type) {
@@ -95,50 +50,44 @@ size_t scan_runs_generic(const RunScan& r, const SlotRun* runs, size_t nruns, ui
 
 using ScanRunsFn = size_t (*)(const RunScan&, const SlotRun*, size_t, uint32_t*);
 
-ScanRunsFn pick_scan_runs() {
-#if defined(FPK_KERNEL_X86_V4)
-  if (x86_levels().v4) return scan_runs_x86_v4;
-#endif
-#if defined(FPK_KERNEL_X86_V3)
-  if (x86_levels().v3) return scan_runs_x86_v3;
-#endif
-  return scan_runs_generic;
-}
+// The candidate scan of each level built, for FPK_WIDEST_ISA.
+ScanRunsFn candidate_scan_baseline() { return scan_runs_generic; }
+FPK_IF_BUILT_X86_V4(ScanRunsFn candidate_scan_x86_v4() { return scan_runs_x86_v4; })
+FPK_IF_BUILT_X86_V3(ScanRunsFn candidate_scan_x86_v3() { return scan_runs_x86_v3; })
 
 }  // namespace
 
 size_t scan_runs(const RunScan& r, const SlotRun* runs, size_t nruns, uint32_t* out) {
-  static const ScanRunsFn fn = pick_scan_runs();
+  static const ScanRunsFn fn = FPK_WIDEST_ISA(candidate_scan);
   return fn(r, runs, nruns, out);
 }
 
-FPK_CLONES
-void max_of_three(const double* __restrict a, const double* __restrict b, const double* __restrict c, size_t n,
-                  double* __restrict out) {
-  for (size_t k = 0; k < n; ++k) {
-    const double ab = a[k] > b[k] ? a[k] : b[k];
-    out[k] = ab > c[k] ? ab : c[k];
-  }
+void wrap_fractions(const double* x, size_t n, double inv_box, double* out) {
+  loops().wrap_fractions(x, n, inv_box, out);
 }
 
-FPK_CLONES
-void fraction_displacements2(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                             const double* __restrict ref_x, const double* __restrict ref_y,
-                             const double* __restrict ref_z, size_t n, double inv_box, double* __restrict out) {
-  for (size_t k = 0; k < n; ++k) out[k] = fraction_displacement2(x[k], y[k], z[k], ref_x[k], ref_y[k], ref_z[k], inv_box);
+void run_distances(const double* fx, const double* fy, const double* fz, size_t count, double sxi, double syi,
+                   double szi, double box2, double* r2) {
+  loops().run_distances(fx, fy, fz, count, sxi, syi, szi, box2, r2);
 }
 
-FPK_CLONES
-double max_fraction_displacement2(const double* __restrict x, const double* __restrict y,
-                                  const double* __restrict z, const double* __restrict ref_x,
-                                  const double* __restrict ref_y, const double* __restrict ref_z, size_t n,
-                                  double inv_box) {
-  double max_d2 = 0.0;
-  for (size_t k = 0; k < n; ++k) {
-    const double d2 = fraction_displacement2(x[k], y[k], z[k], ref_x[k], ref_y[k], ref_z[k], inv_box);
-    max_d2 = d2 > max_d2 ? d2 : max_d2;
-  }
-  return max_d2;
+void list_distances(const double* x, const double* y, const double* z, size_t i, const uint32_t* js, size_t count,
+                    double box, double inv_box, double* r2) {
+  loops().list_distances(x, y, z, i, js, count, box, inv_box, r2);
+}
+
+void fraction_displacements2(const double* x, const double* y, const double* z, const double* ref_x,
+                             const double* ref_y, const double* ref_z, size_t n, double inv_box, double* out) {
+  loops().fraction_displacements2(x, y, z, ref_x, ref_y, ref_z, n, inv_box, out);
+}
+
+double max_fraction_displacement2(const double* x, const double* y, const double* z, const double* ref_x,
+                                  const double* ref_y, const double* ref_z, size_t n, double inv_box) {
+  return loops().max_fraction_displacement2(x, y, z, ref_x, ref_y, ref_z, n, inv_box);
+}
+
+void max_of_three(const double* a, const double* b, const double* c, size_t n, double* out) {
+  loops().max_of_three(a, b, c, n, out);
 }
 
 }  // namespace fpk

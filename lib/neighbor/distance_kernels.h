@@ -1,10 +1,9 @@
-// The neighbour search's inner loops over contiguous arrays. On x86-64 each is
-// compiled for x86-64-v4, x86-64-v3 and the baseline, and the loader picks the
-// widest the CPU runs (GCC target_clones). They only decide which pairs enter
-// the list and when it is rebuilt, never a force, so they cannot change a result.
+// The neighbour search's inner loops over contiguous arrays. On x86-64 each is compiled for x86-64-v4,
+// x86-64-v3 and the baseline, and the widest the CPU runs is used (distance_loops.h, platform/isa_variant.h).
+// They only decide which pairs enter the list and when it is rebuilt, never a force, so they cannot change a
+// result.
 #pragma once
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -18,22 +17,12 @@ void run_distances(const double* fx, const double* fy, const double* fz, size_t 
                    double szi, double box2, double* r2);
 
 // |minimum image of (x * inv_box - ref)|^2 summed over the three coordinates, with ref a wrapped fractional
-// position at the last build.
-inline double fraction_displacement2(double x, double y, double z, double ref_x, double ref_y, double ref_z,
-                                     double inv_box) {
-  // Any number of box lengths apart (a body's spheres can sit outside [0, L)): floor, not a select.
-  double dx = x * inv_box - ref_x, dy = y * inv_box - ref_y, dz = z * inv_box - ref_z;
-  dx -= std::floor(dx + 0.5);
-  dy -= std::floor(dy + 0.5);
-  dz -= std::floor(dz + 0.5);
-  return dx * dx + dy * dy + dz * dz;
-}
-
-// out[k] = fraction_displacement2 of slot k, k < n.
+// position at the last build (floor, not a select: a body's spheres can sit any number of boxes away).
+// out[k] = that squared fractional displacement of slot k, k < n.
 void fraction_displacements2(const double* x, const double* y, const double* z, const double* ref_x,
                              const double* ref_y, const double* ref_z, size_t n, double inv_box, double* out);
 
-// max over k < n of fraction_displacement2 of slot k.
+// max over k < n of the same.
 double max_fraction_displacement2(const double* x, const double* y, const double* z, const double* ref_x,
                                   const double* ref_y, const double* ref_z, size_t n, double inv_box);
 

@@ -4,7 +4,7 @@
 // selects skipped where they change no bit), so the list holds exactly the same pairs.
 #include "neighbor/distance_kernels.h"
 
-#if defined(FPK_KERNEL_X86_V3)
+#if defined(FPK_ISA_X86_V3)
 #include <immintrin.h>
 
 #include <type_traits>

@@ -5,7 +5,7 @@
 // the same pairs.
 #include "neighbor/distance_kernels.h"
 
-#if defined(FPK_KERNEL_X86_V4)
+#if defined(FPK_ISA_X86_V4)
 #include <immintrin.h>
 
 #include <type_traits>
