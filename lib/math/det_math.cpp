@@ -289,4 +289,52 @@ double det_root(double x, int n) {
   return std::ldexp(y, q);
 }
 
+namespace {
+
+constexpr double kTwoOverSqrtPi = 1.1283791670955126;   // 2 / sqrt(pi)
+constexpr double kOneOverSqrtPi = 0.56418958354775628;  // 1 / sqrt(pi)
+
+// e^(-x^2) for |x| < 32, with x^2 split so that its rounding is not magnified by the exponential (at x = 25,
+// a rounded x^2 = 625 would carry a relative error of 7e-14): hi has 20 fraction bits, so hi^2 is exact.
+double exp_minus_square(double x) {
+  const double hi = std::ldexp(std::floor(std::ldexp(x, 20)), -20);
+  const double lo = x - hi;
+  return det_exp(-hi * hi) * det_exp(-lo * (x + hi));
+}
+
+// erf(a) for 0 <= a < 2: the positive series, summed until a term no longer changes the sum.
+double erf_series(double a) {
+  const double a2 = a * a;
+  double term = a, sum = a;
+  for (int n = 1; n < 400; ++n) {
+    term *= 2.0 * a2 / (2 * n + 1);
+    sum += term;
+    if (term < sum * 1e-17) break;
+  }
+  return kTwoOverSqrtPi * exp_minus_square(a) * sum;
+}
+
+// erfc(x) for x >= 2: e^(-x^2) / sqrt(pi) / (x + (1/2) / (x + 1 / (x + (3/2) / (x + ...)))), from level 60 up.
+double erfc_fraction(double x) {
+  if (!(x < 27.3)) return 0.0;  // erfc(27.3) < 2^-1074
+  double t = x;
+  for (int k = 60; k >= 1; --k) t = x + (0.5 * k) / t;
+  return kOneOverSqrtPi * exp_minus_square(x) / t;
+}
+
+}  // namespace
+
+double det_erf(double x) {
+  if (x != x) return x;
+  const double a = std::fabs(x);
+  const double r = a < 2.0 ? erf_series(a) : 1.0 - erfc_fraction(a);
+  return x < 0 ? -r : r;
+}
+
+double det_erfc(double x) {
+  if (x != x) return x;
+  if (x < 0) return 2.0 - det_erfc(-x);
+  return x < 2.0 ? 1.0 - erf_series(x) : erfc_fraction(x);
+}
+
 }  // namespace fpk

@@ -63,4 +63,12 @@ constexpr double pow_int(double x, int n) {
 // x < 0, NaN or n < 1 -> NaN.
 double det_root(double x, int n);
 
+// erf(x), relative error < 2e-15: below |x| = 2 the series 2/sqrt(pi) e^(-x^2) sum_n 2^n x^(2n+1) / (2n+1)!!,
+// whose terms are all positive (no cancellation); above, 1 - erfc. NaN -> NaN.
+double det_erf(double x);
+// erfc(x) = 1 - erf(x), accurate relative to its own size in the upper tail: Laplace's continued fraction
+// (60 levels, evaluated from the bottom) for x >= 2, relative error < 1e-14; 1 - the series below, error < 1e-15
+// max(1, erfc); 2 - erfc(-x) for x < 0. NaN -> NaN.
+double det_erfc(double x);
+
 }  // namespace fpk

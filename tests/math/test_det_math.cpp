@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -270,6 +271,34 @@ TEST(DetMath, RootWithinOneUlp) {
     for (int k = 0; k < n; ++k) { plo *= lo; phi *= hi; }
     ASSERT_TRUE(plo < x && x < phi) << "x = " << x << ", n = " << n;
   }
+}
+
+TEST(DetMath, ErfMatchesStd) {
+  Sampler s(31);
+  for (int k = 0; k < 20000; ++k) {
+    const double x = s.uniform(-7.0, 7.0);
+    const double ref = std::erf(x);
+    if (ref == 0.0) continue;
+    EXPECT_LT(rel_err(det_erf(x), ref), 2e-15) << "x = " << x;
+  }
+  EXPECT_EQ(det_erf(0.0), 0.0);
+  EXPECT_EQ(det_erf(-0.0), 0.0);
+  EXPECT_EQ(det_erf(kInf), 1.0);
+  EXPECT_EQ(det_erf(-kInf), -1.0);
+  EXPECT_TRUE(std::isnan(det_erf(kNaN)));
+}
+
+TEST(DetMath, ErfcKeepsItsTailAccurate) {
+  Sampler s(32);
+  for (int k = 0; k < 20000; ++k) {
+    const double x = s.uniform(-3.0, 26.0);
+    const double ref = std::erfc(x), got = det_erfc(x);
+    if (x >= 2.0) EXPECT_LT(rel_err(got, ref), 1e-14) << "x = " << x;
+    else EXPECT_LT(std::fabs(got - ref), 1e-15 * std::max(1.0, ref)) << "x = " << x;
+  }
+  EXPECT_EQ(det_erfc(kInf), 0.0);
+  EXPECT_EQ(det_erfc(-kInf), 2.0);
+  EXPECT_TRUE(std::isnan(det_erfc(kNaN)));
 }
 
 }  // namespace
