@@ -651,6 +651,12 @@ void VerletList::reserve_for_uniform_density(const std::vector<size_t>& per_type
       const double r = std::sqrt(list_cut2_[a * ntypes_ + b]);
       pairs += 0.5 * static_cast<double>(per_type[a]) * static_cast<double>(per_type[b]) / volume * kFourThirdsPi * r * r * r;
     }
+  // Never more than every pair once: a list range beyond the box (a skin larger than a tiny box, as at
+  // k_B T = 1e300, where the Barker-Henderson diameters shrink to 1e-25 l) would otherwise ask for 2^32 entries
+  // per piece, 16 GiB.
+  double spheres = 0.0;
+  for (size_t c : per_type) spheres += static_cast<double>(c);
+  pairs = std::min(pairs, 0.5 * spheres * (spheres - 1.0));
   const double parts = static_cast<double>(pieces_.size());  // as lay_out_pieces laid them out
   const size_t per_part = static_cast<size_t>(std::min(1.1 * pairs / parts, 4294967295.0)) + kPieceSlack;
   auto presize = [per_part](std::vector<uint32_t>& piece) {

@@ -252,6 +252,19 @@ TEST(VerletList, ASplitThatMovesFarKeepsTheListCompact) {
   }
 }
 
+TEST(VerletList, AListRangeBeyondTheBoxReservesNoMoreThanEveryPair) {
+  // k_B T = 1e300 shrinks the Barker-Henderson diameters, and so the box, to 1e-25 l, while the skin stays
+  // 0.3 l: a uniform-density estimate of the pairs within 0.3 l is then 1e74. 27 spheres have 351 pairs.
+  const double box = 6e-25;
+  Cloud c = random_cloud(27, box, 5);
+  for (int32_t& t : c.type) t = 0;
+  VerletList list;
+  list.configure({2e-25}, 1, 0.3);
+  list.build(c.coords(), box);
+  EXPECT_EQ(list.pair_count(), 27u * 26u / 2u - 27u / 3u * 3u);  // every pair but the bodies' own
+  EXPECT_LT(list.list_bytes(), size_t{1} << 20);
+}
+
 TEST(VerletList, RebuildsWhenMotionOrBoxScalingMayExceedTheSkin) {
   Cloud c = random_cloud(300, 12.0, 5);
   VerletList list;
