@@ -10,13 +10,13 @@
 //   2. for the batch: r, rhat, pair noise, the force law, fixed-point conversion and range
 //      checks (vector: batch_forces);
 //   3. the integer sums into the thread's buffers (scalar: batch_sums).
-// The arithmetic of a pair is exactly that of pair_terms() (pair_law.h) and
-// pair_noise() (rng/philox.h) and the sums are integers, so the passes change no
-// bit of the result; tests/force/test_pair_kernel.cpp checks that.
+// The arithmetic of a pair is pair_terms() (pair_law.h) and pair_noise() (rng/philox.h) themselves, whose
+// vector pass (AVX2) runs Philox's rounds on a vector word type, and the sums are integers, so the passes
+// change no bit of the result; tests/force/test_pair_kernel.cpp checks that.
 // The includer includes <cmath>, force/pair_kernel.h, math/compact_table.h, math/split_conversions.h,
-// platform/loop_hints.h, rng/philox.h (for its constants: no function of it may be called here, it would be
-// compiled for this file's instruction set with external linkage) and (for AVX2 and AVX-512) <immintrin.h>
-// before the anonymous namespace.
+// platform/loop_hints.h, rng/philox.h and (for AVX2 and AVX-512) <immintrin.h> before the anonymous
+// namespace. The functions called here from those headers have internal linkage, so they too are compiled
+// for this file's instruction set only.
 
 inline void record_bad_pair(fpk::PairKernelState& ts, uint32_t a, uint32_t b, double r, double f) {
   const uint32_t i = a < b ? a : b, j = a < b ? b : a;
@@ -27,19 +27,6 @@ inline void record_bad_pair(fpk::PairKernelState& ts, uint32_t a, uint32_t b, do
     ts.bad_r = r;
     ts.bad_f = f;
   }
-}
-
-// x^n for 0 <= n < 512 in nine fixed steps: the same products in the same order as fpk::pow_int (the first
-// factor is 1.0 * b, exact), with the bit tests as selects, so a loop over pairs with any exponents vectorises.
-inline double pow_runtime(double x, int n) {
-  double r = 1.0, b = x;
-#pragma GCC unroll 9
-  for (int bit = 0; bit < 9; ++bit) {
-    const double rb = r * b;
-    r = (n >> bit) & 1 ? rb : r;
-    b = b * b;
-  }
-  return r;
 }
 
 // Where AVX2 lacks the vector double <-> int64 conversions (AVX-512DQ has them), the force loop converts with
@@ -54,37 +41,6 @@ inline __attribute__((always_inline)) int64_t trunc_to_int64(double x) {
   return kSplitConversions ? fpk::trunc_to_int64_split(x) : static_cast<int64_t>(x);
 }
 
-// Philox4x32-10 of (step, lo, hi) under the seed, reduced to a uniform of unit variance: fpk::pair_noise, with
-// the rounds written out so that a loop over pairs vectorises.
-inline __attribute__((always_inline)) void philox_round(uint32_t& c0, uint32_t& c1, uint32_t& c2, uint32_t& c3,
-                                                        uint32_t k0, uint32_t k1) {
-  const uint64_t p0 = static_cast<uint64_t>(fpk::philox_detail::kM0) * c0;
-  const uint64_t p1 = static_cast<uint64_t>(fpk::philox_detail::kM1) * c2;
-  const uint32_t n0 = static_cast<uint32_t>(p1 >> 32) ^ c1 ^ k0, n1 = static_cast<uint32_t>(p1);
-  const uint32_t n2 = static_cast<uint32_t>(p0 >> 32) ^ c3 ^ k1, n3 = static_cast<uint32_t>(p0);
-  c0 = n0;
-  c1 = n1;
-  c2 = n2;
-  c3 = n3;
-}
-
-inline __attribute__((always_inline)) double noise_of(uint64_t seed, uint64_t step, uint32_t a, uint32_t b) {
-  uint32_t c0 = static_cast<uint32_t>(step), c1 = static_cast<uint32_t>(step >> 32);
-  uint32_t c2 = a < b ? a : b, c3 = a < b ? b : a;
-  uint32_t k0 = static_cast<uint32_t>(seed), k1 = static_cast<uint32_t>(seed >> 32);
-  // Ten rounds, the key bumped between them, written out: a loop here would stop the vectoriser.
-#define FPK_PHILOX_BUMPED_ROUND \
-  k0 += fpk::philox_detail::kW0; \
-  k1 += fpk::philox_detail::kW1; \
-  philox_round(c0, c1, c2, c3, k0, k1);
-  philox_round(c0, c1, c2, c3, k0, k1);
-  FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
-  FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
-  FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND FPK_PHILOX_BUMPED_ROUND
-#undef FPK_PHILOX_BUMPED_ROUND
-  return fpk::signed_odd_direct(c0, c1) * 0x1p-53 * 1.7320508075688772;
-}
-
 // The pairs inside their cutoff, collected over several spheres i so that the force pass runs over enough
 // of them to fill vectors (a sphere has only ~6 at the paper's densities, fewer than one AVX-512 vector).
 struct Batch {
@@ -95,9 +51,10 @@ struct Batch {
   uint32_t *run_i, *run_end;        // run r: sphere run_i[r]'s pairs end at run_end[r] (one run per sphere i)
 };
 
-// One pair: exactly pair_terms() of pair_law.h with the noise of fpk::pair_noise.
+// One pair: its direction and the terms of the law.
 struct PairEval {
-  double ex, ey, ez, sr_n, fc, total;
+  double ex, ey, ez;
+  fpk::PairTerms law;
 };
 
 // The state a pair's force reads besides its separation (copied to locals so the vectoriser sees no aliasing).
@@ -108,7 +65,7 @@ struct PairReads {
   double kappa, random_amplitude;
 };
 
-// theta: the pair's noise (noise_of), 0 without friction.
+// theta: the pair's noise (fpk::pair_noise), 0 without friction.
 template <int N>
 inline __attribute__((always_inline)) PairEval eval_pair(const PairReads& a, const fpk::PairCoeff& c, uint32_t i,
                                                          uint32_t j, double dx, double dy, double dz, double r2,
@@ -117,63 +74,44 @@ inline __attribute__((always_inline)) PairEval eval_pair(const PairReads& a, con
   const double inv_r = 1.0 / r;
   const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
   const double rv = ex * (a.vx[i] - a.vx[j]) + ey * (a.vy[i] - a.vy[j]) + ez * (a.vz[i] - a.vz[j]);
-  // With N a constant, the selects and unused squarings of pow_runtime fold away.
-  const double sr_n = pow_runtime(c.sigma * inv_r, N > 0 ? N : c.n);
-  const double fc = (N > 0 ? N : c.n) * c.epsilon * sr_n * inv_r;
-  const double w_r = 1.0 - r * c.inv_r_cut;
-  const double fd = -a.kappa * w_r * w_r * rv;
-  const double fr = a.random_amplitude * w_r * theta;
-  return {ex, ey, ez, sr_n, fc, fc + fd + fr};
+  return {ex, ey, ez, fpk::pair_terms<N>(c, r, inv_r, rv, theta, a.kappa, a.random_amplitude)};
 }
 
 #if defined(__AVX2__) && !defined(__AVX512F__)
 // Without AVX-512, GCC vectorises the noise inside the force loop by packing the 32-bit counter words and
 // unpacking them for every 64-bit product (and spills most of it): slower than scalar code. Here the noise of
 // the batch gets a pass of its own, four pairs at a time with each counter word in a 64-bit lane, so that a
-// product is one vpmuludq (it reads the low 32 bits; the high ones may hold garbage until the end, where the
-// words are masked). noise_of's operations on the same words, with signed_odd_split for the conversion (exact:
-// math/split_conversions.h): the same doubles.
+// product is one vpmuludq. pair_noise's rounds on those words (PhiloxLanes), with signed_odd_split for the
+// conversion (exact: math/split_conversions.h): the same doubles.
 constexpr bool kNoisePass = true;
 
-// Four pairs' counters, one 32-bit word per 64-bit lane.
+// One counter or key word of four pairs, one pair per 64-bit lane, as a word type of Philox's rounds
+// (rng/philox.h): a product is one vpmuludq, which reads the low 32 bits of each lane; the high ones may hold
+// garbage until the end, where the words are masked. + adds 32-bit words (the key bumps).
 struct PhiloxLanes {
-  __m256i c0, c1, c2, c3;
+  __m256i v;
+  PhiloxLanes() = default;
+  explicit PhiloxLanes(__m256i w) : v(w) {}
+  explicit PhiloxLanes(uint32_t w) : v(_mm256_set1_epi64x(w)) {}
 };
 
-// Ten rounds on two groups of four pairs at once: a round's product waits on the one before (about five cycles
-// on Zen 3), so one group alone leaves the multipliers idle; the key words are xor-ed with c1 and c3 off that
-// chain.
-inline __attribute__((always_inline)) void philox_rounds(PhiloxLanes& s, PhiloxLanes& t, const uint32_t* k0,
-                                                         const uint32_t* k1) {
-  const __m256i mul0 = _mm256_set1_epi64x(fpk::philox_detail::kM0);
-  const __m256i mul1 = _mm256_set1_epi64x(fpk::philox_detail::kM1);
-  auto round = [&](PhiloxLanes& v, __m256i key0, __m256i key1) {
-    const __m256i p0 = _mm256_mul_epu32(v.c0, mul0), p1 = _mm256_mul_epu32(v.c2, mul1);
-    const __m256i x1 = _mm256_xor_si256(v.c1, key0), x3 = _mm256_xor_si256(v.c3, key1);
-    v.c0 = _mm256_xor_si256(_mm256_srli_epi64(p1, 32), x1);
-    v.c2 = _mm256_xor_si256(_mm256_srli_epi64(p0, 32), x3);
-    v.c1 = p1;
-    v.c3 = p0;
-  };
-#pragma GCC unroll 10
-  for (int r = 0; r < 10; ++r) {
-    const __m256i key0 = _mm256_set1_epi64x(k0[r]), key1 = _mm256_set1_epi64x(k1[r]);
-    round(s, key0, key1);
-    round(t, key0, key1);
-  }
+inline __attribute__((always_inline)) PhiloxLanes operator^(PhiloxLanes a, PhiloxLanes b) {
+  return PhiloxLanes(_mm256_xor_si256(a.v, b.v));
+}
+
+inline __attribute__((always_inline)) PhiloxLanes operator+(PhiloxLanes a, PhiloxLanes b) {
+  return PhiloxLanes(_mm256_add_epi32(a.v, b.v));
+}
+
+inline __attribute__((always_inline)) fpk::PhiloxProduct<PhiloxLanes> mul_hi_lo(uint32_t m, PhiloxLanes c) {
+  const __m256i p = _mm256_mul_epu32(c.v, _mm256_set1_epi64x(m));
+  return {PhiloxLanes(_mm256_srli_epi64(p, 32)), PhiloxLanes(p)};
 }
 
 inline void batch_noise(const fpk::PairKernelArgs& a, const Batch& b, size_t m) {
   const uint32_t* id = a.id;
-  uint32_t k0[10], k1[10];
-  k0[0] = static_cast<uint32_t>(a.seed);
-  k1[0] = static_cast<uint32_t>(a.seed >> 32);
-  for (int r = 1; r < 10; ++r) {
-    k0[r] = k0[r - 1] + fpk::philox_detail::kW0;
-    k1[r] = k1[r - 1] + fpk::philox_detail::kW1;
-  }
-  const __m256i step0 = _mm256_set1_epi64x(static_cast<uint32_t>(a.step));
-  const __m256i step1 = _mm256_set1_epi64x(static_cast<uint32_t>(a.step >> 32));
+  const PhiloxLanes k0(static_cast<uint32_t>(a.seed)), k1(static_cast<uint32_t>(a.seed >> 32));
+  const PhiloxLanes step0(static_cast<uint32_t>(a.step)), step1(static_cast<uint32_t>(a.step >> 32));
   const __m256i low32 = _mm256_set1_epi64x(0xFFFFFFFF);
   const __m256i even = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
   const __m128i sign = _mm_set1_epi32(static_cast<int>(0x80000000u));
@@ -182,29 +120,31 @@ inline void batch_noise(const fpk::PairKernelArgs& a, const Batch& b, size_t m) 
                                       static_cast<int>(id[b.i[q + 2]]), static_cast<int>(id[b.i[q + 3]]));
     const __m128i ja = _mm_setr_epi32(static_cast<int>(id[b.j[q]]), static_cast<int>(id[b.j[q + 1]]),
                                       static_cast<int>(id[b.j[q + 2]]), static_cast<int>(id[b.j[q + 3]]));
-    return PhiloxLanes{step0, step1, _mm256_cvtepu32_epi64(_mm_min_epu32(ia, ja)),
-                       _mm256_cvtepu32_epi64(_mm_max_epu32(ia, ja))};
+    return fpk::PhiloxCounter<PhiloxLanes>{step0, step1, PhiloxLanes(_mm256_cvtepu32_epi64(_mm_min_epu32(ia, ja))),
+                                           PhiloxLanes(_mm256_cvtepu32_epi64(_mm_max_epu32(ia, ja)))};
   };
   // signed_odd_split(c0, c1): a = (c0 - 2^31) 2^22, b = 2 (c1 >> 11) + 1, from the words' low 32 bits.
-  auto store_uniform = [&](const PhiloxLanes& v, size_t q) {
+  auto store_uniform = [&](const fpk::PhiloxCounter<PhiloxLanes>& v, size_t q) {
     const __m256i tail = _mm256_add_epi64(
-        _mm256_slli_epi64(_mm256_srli_epi64(_mm256_and_si256(v.c1, low32), 11), 1), _mm256_set1_epi64x(1));
-    const __m128i hi32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(v.c0, even));
+        _mm256_slli_epi64(_mm256_srli_epi64(_mm256_and_si256(v.c1.v, low32), 11), 1), _mm256_set1_epi64x(1));
+    const __m128i hi32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(v.c0.v, even));
     const __m128i lo32 = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(tail, even));
     const __m256d av = _mm256_mul_pd(_mm256_cvtepi32_pd(_mm_xor_si128(hi32, sign)), _mm256_set1_pd(0x1p22));
     const __m256d bv = _mm256_cvtepi32_pd(lo32);
-    const __m256d u = _mm256_mul_pd(_mm256_mul_pd(_mm256_add_pd(av, bv), _mm256_set1_pd(0x1p-53)),
-                                    _mm256_set1_pd(1.7320508075688772));
+    const __m256d u = _mm256_mul_pd(_mm256_mul_pd(_mm256_add_pd(av, bv), _mm256_set1_pd(fpk::kNoiseUnit)),
+                                    _mm256_set1_pd(fpk::kNoiseSqrt3));
     _mm256_storeu_pd(b.theta + q, u);
   };
   const size_t m8 = m & ~size_t{7};
   for (size_t q = 0; q < m8; q += 8) {
-    PhiloxLanes s = counters(q), t = counters(q + 4);
-    philox_rounds(s, t, k0, k1);
+    // Two groups of four pairs at once: a round's product waits on the one before (about five cycles on
+    // Zen 3), so one group alone leaves the multipliers idle.
+    fpk::PhiloxCounter<PhiloxLanes> s = counters(q), t = counters(q + 4);
+    fpk::philox4x32_10_rounds(k0, k1, s, t);
     store_uniform(s, q);
     store_uniform(t, q + 4);
   }
-  for (size_t q = m8; q < m; ++q) b.theta[q] = noise_of(a.seed, a.step, id[b.i[q]], id[b.j[q]]);
+  for (size_t q = m8; q < m; ++q) b.theta[q] = fpk::pair_noise(a.seed, a.step, id[b.i[q]], id[b.j[q]]);
 }
 #else
 constexpr bool kNoisePass = false;
@@ -255,9 +195,9 @@ FPK_IVDEP
     const double dx = DX[q], dy = DY[q], dz = DZ[q];
     const double theta = !kNoise     ? 0.0
                          : kNoisePass ? TH[q]
-                                      : noise_of(reads.seed, reads.step, reads.id[i], reads.id[j]);
+                                      : fpk::pair_noise(reads.seed, reads.step, reads.id[i], reads.id[j]);
     const PairEval e = eval_pair<N>(reads, c, i, j, dx, dy, dz, R2[q], theta);
-    const double ex = e.ex, ey = e.ey, ez = e.ez, fc = e.fc, total = e.total, sr_n = e.sr_n;
+    const double ex = e.ex, ey = e.ey, ez = e.ez, fc = e.law.conservative, total = e.law.total;
     const double fmag = std::fabs(total);
     const bool ok_f = fmag < max_f;  // false for NaN
     heavy += ok_f & (fmag > heavy_f);
@@ -288,7 +228,7 @@ FPK_IVDEP
     const int64_t qw = trunc_to_int64((ok_w ? w : 0.0) * e_to_fixed);
     bool ok = ok_w;
     if (kEnergy) {
-      const double phi = c.epsilon * sr_n;
+      const double phi = e.law.energy;
       ok = ok_w & (phi < max_e);
       QE[q] = trunc_to_int64((ok ? phi : 0.0) * e_to_fixed);
     }
@@ -399,9 +339,9 @@ void batch_sums(const fpk::PairKernelArgs& a, const Batch& b, size_t m, size_t n
         const uint32_t i = b.i[q], j = b.j[q];
         const fpk::PairCoeff& c = a.coeff[kOneType ? 0 : b.c[q]];
         const PairReads reads{a.vx, a.vy, a.vz, a.id, a.seed, a.step, a.kappa, a.random_amplitude};
-        const double theta = kNoise ? noise_of(a.seed, a.step, a.id[i], a.id[j]) : 0.0;
+        const double theta = kNoise ? fpk::pair_noise(a.seed, a.step, a.id[i], a.id[j]) : 0.0;
         const PairEval e = eval_pair<N>(reads, c, i, j, b.dx[q], b.dy[q], b.dz[q], b.r2[q], theta);
-        record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), e.total);
+        record_bad_pair(ts, a.id[i], a.id[j], std::sqrt(b.r2[q]), e.law.total);
       }
 }
 
@@ -655,7 +595,7 @@ fpk::PairRangeKernel pick_kernel(bool noise, bool one_type, bool offsets, bool e
 }
 
 // The paper's exponent gets its own instance (pow unrolled to four multiplications); any other goes through
-// pow_runtime's nine steps.
+// pow_bits's kExponentBits steps (pair_law.h).
 inline fpk::PairRangeKernel kernel_for(int uniform_n, bool noise, bool one_type, bool offsets, bool energy) {
   return uniform_n == 12 ? pick_kernel<12>(noise, one_type, offsets, energy)
                          : pick_kernel<0>(noise, one_type, offsets, energy);

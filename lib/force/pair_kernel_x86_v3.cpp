@@ -5,7 +5,7 @@
 #include "math/compact_table.h"
 #include "math/split_conversions.h"
 #include "platform/loop_hints.h"
-#include "rng/philox.h"  // its constants only: the rounds are written out below
+#include "rng/philox.h"
 
 #if defined(FPK_KERNEL_X86_V3)
 #include <immintrin.h>

@@ -44,18 +44,29 @@ double det_acos(double c);
 // overflow point 171.62. Gamma(0) = +inf, x < 0 or NaN -> NaN.
 double det_gamma(double x);
 
-// x^n by binary exponentiation. The sequence of multiplications depends only
-// on n, so the result is reproducible; it is exact whenever x^n fits in 53 bits.
-// Negative n gives 1 / x^|n|.
-constexpr double pow_int(double x, int n) {
-  unsigned m = n < 0 ? 0u - static_cast<unsigned>(n) : static_cast<unsigned>(n);
+// x^m for m < 2^bits by binary exponentiation in `bits` steps: step k multiplies the result by x^(2^k) where
+// bit k of m is set and squares x^(2^k) where another step follows. The multiplications and their order depend
+// only on m (the first factor is 1.0 * x, exact), so the result is reproducible; it is exact whenever x^m fits
+// in 53 bits. The bit tests are selects, not branches, so that a loop over calls with any m vectorises; with
+// bits a constant the loop unrolls, and with m a constant too the unused steps fold away.
+// Internal linkage: the pair kernels, each compiled for its own instruction set, inline their own copies.
+static constexpr inline __attribute__((always_inline)) double pow_bits(double x, unsigned m, int bits) {
   double r = 1.0;
   double b = x;
-  while (m != 0) {
-    if (m & 1u) r *= b;
-    m >>= 1;
-    if (m != 0) b *= b;
+  for (int k = 0; k < bits; ++k) {
+    const double rb = r * b;
+    r = (m >> k) & 1u ? rb : r;
+    if (k + 1 < bits) b *= b;
   }
+  return r;
+}
+
+// x^n: pow_bits over the bits of |n|, so exactly its products. Negative n gives 1 / x^|n|.
+static constexpr inline double pow_int(double x, int n) {
+  const unsigned m = n < 0 ? 0u - static_cast<unsigned>(n) : static_cast<unsigned>(n);
+  int bits = 0;
+  for (unsigned rest = m; rest != 0; rest >>= 1) ++bits;
+  const double r = pow_bits(x, m, bits);
   return n < 0 ? 1.0 / r : r;
 }
 

@@ -33,6 +33,34 @@ TEST_P(ForceIsMinusGradient, ConservativeForceMatchesFiniteDifference) {
 
 INSTANTIATE_TEST_SUITE_P(Exponents, ForceIsMinusGradient, ::testing::Values(12, 48, 200));
 
+// The law's power is pow_int's, product for product, for every exponent the law takes: the guards and the
+// theory compute (sigma/r)^n with pow_int.
+TEST(PairLaw, PowerIsPowIntForEveryExponent) {
+  for (unsigned n = 0; n < (1u << kExponentBits); ++n)
+    for (double x : {0.37, 0.9, 1.0, 1.0000001, 1.013, 1.7})
+      ASSERT_EQ(pow_bits(x, n, kExponentBits), pow_int(x, static_cast<int>(n))) << x << "^" << n;
+}
+
+// An exponent fixed at compile time gives the bits of the same exponent at run time.
+TEST(PairLaw, CompileTimeExponentGivesTheRunTimeBits) {
+  PairCoeff c;
+  c.sigma = 1.1;
+  c.epsilon = 0.7;
+  c.r_cut = 2.2;
+  c.inv_r_cut = 1.0 / 2.2;
+  for (double r : {0.93, 1.0, 1.07, 1.5, 2.1}) {
+    c.n = 12;
+    const PairTerms run = pair_terms(c, r, 1.0 / r, 0.37, -1.2, 4.5, 30.0);
+    const PairTerms fixed = pair_terms<12>(c, r, 1.0 / r, 0.37, -1.2, 4.5, 30.0);
+    EXPECT_EQ(run.conservative, fixed.conservative) << r;
+    EXPECT_EQ(run.total, fixed.total) << r;
+    EXPECT_EQ(run.energy, fixed.energy) << r;
+    c.n = 48;
+    EXPECT_EQ(pair_terms(c, r, 1.0 / r, 0.37, -1.2, 4.5, 30.0).total,
+              (pair_terms<48>(c, r, 1.0 / r, 0.37, -1.2, 4.5, 30.0).total)) << r;
+  }
+}
+
 TEST(PairLaw, DissipativeAndRandomTermsFollowTheWeightFunctions) {
   PairCoeff c;
   c.r_cut = 2.0;

@@ -32,6 +32,39 @@ TEST(Philox, KnownAnswerPi) {
   EXPECT_EQ(philox4x32_10(s), expected);
 }
 
+// A word type like the pair kernel's vector lanes: a word in the low 32 bits of 64, whose high bits the round
+// may fill with garbage; only mul_hi_lo reads a word, and it reads the low 32 bits.
+struct WideWord {
+  uint64_t v;
+  WideWord() = default;
+  explicit WideWord(uint32_t w) : v(w | 0xA5A5000000000000ull) {}
+  static WideWord of(uint64_t bits) {
+    WideWord w;
+    w.v = bits;
+    return w;
+  }
+};
+WideWord operator^(WideWord a, WideWord b) { return WideWord::of(a.v ^ b.v); }
+WideWord operator+(WideWord a, WideWord b) { return WideWord::of(a.v + b.v); }
+PhiloxProduct<WideWord> mul_hi_lo(uint32_t m, WideWord c) {
+  const uint64_t p = uint64_t{m} * static_cast<uint32_t>(c.v);
+  return {WideWord::of(p >> 32 | 0x5A5A000000000000ull), WideWord::of(p)};
+}
+uint32_t low(WideWord w) { return static_cast<uint32_t>(w.v); }
+
+// The rounds written once serve every word type, and interleaving counters changes none of them.
+TEST(Philox, RoundsOnOtherWordTypesAndInterleavedCountersGiveTheSameWords) {
+  for (uint32_t i = 0; i < 200; ++i) {
+    const Ctr ca{i, i * 2654435761u, ~i, i ^ 0x9E3779B9u}, cb{~i, i * 40503u, i, 7u};
+    const Key key{i * 0x85EBCA6Bu, i + 1u};
+    PhiloxCounter<WideWord> a{WideWord(ca[0]), WideWord(ca[1]), WideWord(ca[2]), WideWord(ca[3])};
+    PhiloxCounter<WideWord> b{WideWord(cb[0]), WideWord(cb[1]), WideWord(cb[2]), WideWord(cb[3])};
+    philox4x32_10_rounds(WideWord(key[0]), WideWord(key[1]), a, b);
+    EXPECT_EQ((Ctr{low(a.c0), low(a.c1), low(a.c2), low(a.c3)}), philox4x32_10(ca, key)) << i;
+    EXPECT_EQ((Ctr{low(b.c0), low(b.c1), low(b.c2), low(b.c3)}), philox4x32_10(cb, key)) << i;
+  }
+}
+
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(Philox, PairNoiseSymmetric) {
