@@ -13,23 +13,9 @@
 #include "fillerpack.h"
 #include "force/pair_forces.h"
 #include "math/error.h"
-#include "model/shapes.h"
+#include "model/setup_builder.h"
 #include "model/system.h"
 #include "sim/simulation.h"
-
-// A template as the caller asked for it. Sizes depend on n and kT, which may be set later, so the
-// templates themselves are built at start.
-struct TemplateRequest {
-  enum class Kind { Sphere, Cube, Cluster, Shape } kind = Kind::Sphere;
-  fpk::Shape shape = fpk::Shape::Rod;  // Kind::Shape; per_edge is its k (rings for platelet_hex)
-  int type = 0;
-  int per_edge = 3;
-  bool hollow = true;
-  double spacing = 0.0;
-  std::vector<fpk::Vec3> positions;
-  std::vector<int> types;
-  double particle_volume = 0.0;
-};
 
 struct LatticeRequest {
   std::vector<int> counts;
@@ -37,19 +23,13 @@ struct LatticeRequest {
   bool random_orientations = false;
 };
 
-enum class PressureRequest { ConstantVolume, PStar, BetaP };
-
 struct fpk_sim {
-  // The setup, until start.
-  std::vector<fpk::SphereType> types;
-  std::vector<TemplateRequest> templates;
-  std::vector<fpk::Body> bodies;
-  std::unique_ptr<LatticeRequest> lattice;
-  double box = 0.0;
-  fpk::Params params;
-  PressureRequest pressure = PressureRequest::ConstantVolume;
-  double pressure_value = 0.0;
-  fpk::VolumeConvention volume = fpk::VolumeConvention::Hull;  // of cube and shape templates
+  // The setup, until start. Templates are kept as asked for: their sizes depend on n and kT, which may be set
+  // later, so build_setup sizes them at start. The start is filled in then from the placement calls below.
+  fpk::SetupDescription setup;
+  std::vector<fpk::Body> bodies;            // fpk_sim_add_bodies
+  std::unique_ptr<LatticeRequest> lattice;  // fpk_sim_place_on_lattice
+  double box = 0.0;                         // fpk_sim_set_box, for the bodies added
   // After start.
   std::unique_ptr<fpk::Simulation> sim;
 };

@@ -7,15 +7,15 @@ using namespace fpk_capi;
 namespace {
 
 fpk_status need_type(const char* fn, const fpk_sim* sim, int32_t type) {
-  if (type >= 0 && static_cast<size_t>(type) < sim->types.size()) return FPK_OK;
+  if (type >= 0 && static_cast<size_t>(type) < sim->setup.types.size()) return FPK_OK;
   return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'type' is " + std::to_string(type) + ", but " +
-                                   std::to_string(sim->types.size()) + " sphere types are defined");
+                                   std::to_string(sim->setup.types.size()) + " sphere types are defined");
 }
 
-fpk_status add_template(const char* fn, fpk_sim* sim, TemplateRequest r, int32_t* templ) {
+fpk_status add_template(const char* fn, fpk_sim* sim, fpk::TemplateSpec r, int32_t* templ) {
   return guard(fn, [&] {
-    sim->templates.push_back(std::move(r));
-    if (templ) *templ = static_cast<int32_t>(sim->templates.size() - 1);
+    sim->setup.templates.push_back(std::move(r));
+    if (templ) *templ = static_cast<int32_t>(sim->setup.templates.size() - 1);
     return FPK_OK;
   });
 }
@@ -25,7 +25,7 @@ template <class Check, class Apply>
 fpk_status set_param(const char* fn, fpk_sim* sim, Check&& check, Apply&& apply) {
   FPK_TRY(need_setup(fn, sim));
   FPK_TRY(check());
-  apply(sim->params);
+  apply(sim->setup.params);
   return FPK_OK;
 }
 
@@ -48,8 +48,8 @@ fpk_status fpk_sim_add_sphere_type(fpk_sim* sim, const char* name, double sigma,
     t.sigma = sigma;
     t.epsilon = epsilon;
     t.mass = mass;
-    sim->types.push_back(t);
-    if (type) *type = static_cast<int32_t>(sim->types.size() - 1);
+    sim->setup.types.push_back(t);
+    if (type) *type = static_cast<int32_t>(sim->setup.types.size() - 1);
     return FPK_OK;
   });
 }
@@ -58,8 +58,8 @@ fpk_status fpk_sim_add_sphere_template(fpk_sim* sim, int32_t type, int32_t* temp
   FPK_ENTRY;
   FPK_TRY(need_setup(__func__, sim));
   FPK_TRY(need_type(__func__, sim, type));
-  TemplateRequest r;
-  r.kind = TemplateRequest::Kind::Sphere;
+  fpk::TemplateSpec r;
+  r.kind = fpk::TemplateSpec::Kind::Sphere;
   r.type = type;
   return add_template(__func__, sim, std::move(r), templ);
 }
@@ -72,10 +72,10 @@ fpk_status fpk_sim_add_cube_template(fpk_sim* sim, int32_t type, int32_t per_edg
   if (per_edge < 2 || per_edge > 100)
     return fail(FPK_ERR_INVALID, std::string(__func__) + ": argument 'per_edge' must be in 2..100, got " + std::to_string(per_edge));
   FPK_TRY(need_finite(__func__, spacing, "spacing", 0.0, false));
-  TemplateRequest r;
-  r.kind = TemplateRequest::Kind::Cube;
+  fpk::TemplateSpec r;
+  r.kind = fpk::TemplateSpec::Kind::Cube;
   r.type = type;
-  r.per_edge = per_edge;
+  r.k = per_edge;
   r.hollow = hollow != 0;
   r.spacing = spacing;
   return add_template(__func__, sim, std::move(r), templ);
@@ -96,11 +96,11 @@ fpk_status fpk_sim_add_shape_template(fpk_sim* sim, const char* shape, int32_t t
     return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'k' must be in " + std::to_string(fpk::shape_min_k(s)) + ".." +
                                      std::to_string(fpk::shape_max_k(s)) + " for " + shape + ", got " + std::to_string(k));
   FPK_TRY(need_finite(fn, spacing, "spacing", 0.0, false));
-  TemplateRequest r;
-  r.kind = TemplateRequest::Kind::Shape;
+  fpk::TemplateSpec r;
+  r.kind = fpk::TemplateSpec::Kind::Shape;
   r.shape = s;
   r.type = type;
-  r.per_edge = k;
+  r.k = k;
   r.spacing = spacing;
   return add_template(fn, sim, std::move(r), templ);
 }
@@ -115,18 +115,20 @@ fpk_status fpk_sim_add_template(fpk_sim* sim, int64_t n_spheres, const double* p
   FPK_TRY(need_pointer(fn, positions, "positions"));
   FPK_TRY(need_pointer(fn, types, "types"));
   FPK_TRY(need_finite(fn, particle_volume, "particle_volume", 0.0, false));
-  TemplateRequest r;
-  r.kind = TemplateRequest::Kind::Cluster;
+  fpk::TemplateSpec r;
+  r.kind = fpk::TemplateSpec::Kind::Cluster;
+  r.name = "cluster";
+  r.particle_volume_given = true;
   r.particle_volume = particle_volume;
   for (int64_t k = 0; k < n_spheres; ++k) {
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(positions[3 * k + c]))
         return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'positions' has a non-finite value at sphere " + std::to_string(k));
-    if (types[k] < 0 || static_cast<size_t>(types[k]) >= sim->types.size())
+    if (types[k] < 0 || static_cast<size_t>(types[k]) >= sim->setup.types.size())
       return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'types' has unknown type " + std::to_string(types[k]) +
                                        " at sphere " + std::to_string(k));
     r.positions.emplace_back(positions[3 * k], positions[3 * k + 1], positions[3 * k + 2]);
-    r.types.push_back(types[k]);
+    r.sphere_types.push_back(types[k]);
   }
   return add_template(fn, sim, std::move(r), templ);
 }
@@ -136,9 +138,9 @@ fpk_status fpk_sim_add_bodies(fpk_sim* sim, int32_t templ, int64_t count, const 
   FPK_ENTRY;
   const char* fn = __func__;
   FPK_TRY(need_setup(fn, sim));
-  if (templ < 0 || static_cast<size_t>(templ) >= sim->templates.size())
+  if (templ < 0 || static_cast<size_t>(templ) >= sim->setup.templates.size())
     return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'templ' is " + std::to_string(templ) + ", but " +
-                                     std::to_string(sim->templates.size()) + " templates are defined");
+                                     std::to_string(sim->setup.templates.size()) + " templates are defined");
   if (count < 1 || count > 100000000)
     return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'count' must be in 1..100000000, got " + std::to_string(count));
   FPK_TRY(need_pointer(fn, centres, "centres"));
@@ -173,9 +175,9 @@ fpk_status fpk_sim_place_on_lattice(fpk_sim* sim, const int64_t* counts, int64_t
   const char* fn = __func__;
   FPK_TRY(need_setup(fn, sim));
   FPK_TRY(need_pointer(fn, counts, "counts"));
-  if (n_templates < 1 || static_cast<size_t>(n_templates) != sim->templates.size())
+  if (n_templates < 1 || static_cast<size_t>(n_templates) != sim->setup.templates.size())
     return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'n_templates' is " + std::to_string(n_templates) +
-                                     ", but " + std::to_string(sim->templates.size()) + " templates are defined");
+                                     ", but " + std::to_string(sim->setup.templates.size()) + " templates are defined");
   FPK_TRY(need_finite(fn, spacing, "spacing", 0.0, false));
   if (!sim->bodies.empty())
     return fail(FPK_ERR_STATE, std::string(fn) + ": bodies were already added by fpk_sim_add_bodies; use one or the other");
@@ -229,8 +231,7 @@ fpk_status fpk_sim_set_pressure_star(fpk_sim* sim, double p_star) {
   FPK_ENTRY;
   FPK_TRY(need_setup(__func__, sim));
   FPK_TRY(need_finite(__func__, p_star, "p_star", 0.0, true));
-  sim->pressure = PressureRequest::PStar;
-  sim->pressure_value = p_star;
+  sim->setup.pressure = fpk::GivenPressure{fpk::PressureKey::PStar, p_star};
   return FPK_OK;
 }
 
@@ -238,16 +239,14 @@ fpk_status fpk_sim_set_beta_pressure(fpk_sim* sim, double beta_p) {
   FPK_ENTRY;
   FPK_TRY(need_setup(__func__, sim));
   FPK_TRY(need_finite(__func__, beta_p, "beta_p", 0.0, true));
-  sim->pressure = PressureRequest::BetaP;
-  sim->pressure_value = beta_p;
+  sim->setup.pressure = fpk::GivenPressure{fpk::PressureKey::BetaP, beta_p};
   return FPK_OK;
 }
 
 fpk_status fpk_sim_set_constant_volume(fpk_sim* sim) {
   FPK_ENTRY;
   FPK_TRY(need_setup(__func__, sim));
-  sim->pressure = PressureRequest::ConstantVolume;
-  sim->pressure_value = 0.0;
+  sim->setup.pressure.reset();
   return FPK_OK;
 }
 
@@ -302,7 +301,7 @@ fpk_status fpk_sim_set_volume_convention(fpk_sim* sim, int32_t convention) {
   if (convention != FPK_VOLUME_HULL && convention != FPK_VOLUME_UNION)
     return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'convention' must be FPK_VOLUME_HULL (0) or FPK_VOLUME_UNION (1), got " +
                                      std::to_string(convention));
-  sim->volume = convention == FPK_VOLUME_UNION ? fpk::VolumeConvention::Union : fpk::VolumeConvention::Hull;
+  sim->setup.volume = convention == FPK_VOLUME_UNION ? fpk::VolumeConvention::Union : fpk::VolumeConvention::Hull;
   return FPK_OK;
 }
 
@@ -336,7 +335,7 @@ fpk_status fpk_sim_set_threads(fpk_sim* sim, int32_t threads) {
     return fail(FPK_ERR_INVALID, std::string(__func__) + ": argument 'threads' must be in 1..1024, got " + std::to_string(threads));
   return guard(__func__, [&] {
     if (sim->sim) sim->sim->set_threads(threads);
-    else sim->params.threads = threads;
+    else sim->setup.params.threads = threads;
     return FPK_OK;
   });
 }

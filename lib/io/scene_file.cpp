@@ -11,15 +11,12 @@
 #include <vector>
 
 #include "io/text_words.h"
-#include "math/det_math.h"
 #include "math/error.h"
 #include "model/cluster_file.h"
-#include "model/initial_config.h"
-#include "model/random_start.h"
 #include "model/recommended_dt.h"
 #include "model/reduced_pressure.h"
+#include "model/setup_builder.h"
 #include "model/shapes.h"
-#include "model/sizes.h"
 
 namespace fpk {
 
@@ -35,17 +32,10 @@ enum class Dim { None, Length, Time, Friction, InverseVolume, Temperature };
 
 struct BodySpec {
   int line = 0;
-  std::string shape;  // sphere | cube | shape (a fpk::Shape) | cluster
-  Shape kind = Shape::Rod;
-  int type = 0;
-  int k = 3;
-  bool hollow = true;
-  double a = 0.0;  // 0 = contact length of the type
+  TemplateSpec templ;     // its spacing and cluster positions in the scene's length units until converted
   int count = 0;
-  double fraction = 0.0;            // mole fraction when the line gives 'x=F' instead of a count (0: a count)
-  std::string file;                 // cluster: the file as resolved
-  std::vector<int> sphere_types;    // cluster
-  std::vector<Vec3> positions;      // cluster, in the scene's length units until converted
+  double fraction = 0.0;  // mole fraction when the line gives 'x=F' instead of a count (0: a count)
+  std::string file;       // cluster: the file as resolved
 };
 
 const char* const kBodyForms =
@@ -105,7 +95,8 @@ std::vector<std::string> real_unit_words(Dim dim) {
 }
 
 // Reads the file's lines, checks their syntax, then builds the Scene in three steps: interpret each
-// line in the file's units, convert to internal units once, then build templates and the lattice.
+// line in the file's units, convert to internal units once, then hand the description to build_setup
+// (model/setup_builder.h), which sizes the templates, places the bodies and converts the pressure.
 class SceneReader {
  public:
   explicit SceneReader(const std::string& name) : name_(name) {}
@@ -390,20 +381,23 @@ class SceneReader {
 
   // body = rod|tetrahedron|octahedron K TYPE COUNT [A] | platelet square|hex K TYPE COUNT [A]
   void shape_body(const Line& l, const std::vector<std::string>& w, size_t at, BodySpec& b) {
-    const std::string k_label = b.kind == Shape::PlateletHex ? "RINGS" : "K (spheres per edge)";
-    b.shape = "shape";
-    b.k = static_cast<int>(integer(l, w[at], shape_min_k(b.kind), shape_max_k(b.kind), k_label));
-    b.type = type_of(l, w[at + 1]);
+    TemplateSpec& t = b.templ;
+    const std::string k_label = t.shape == Shape::PlateletHex ? "RINGS" : "K (spheres per edge)";
+    t.kind = TemplateSpec::Kind::Shape;
+    t.k = static_cast<int>(integer(l, w[at], shape_min_k(t.shape), shape_max_k(t.shape), k_label));
+    t.type = type_of(l, w[at + 1]);
     body_count(l, w[at + 2], b);
     if (w.size() == at + 4) {
-      b.a = number(l, w[at + 3], "spacing A");
-      if (!(b.a > 0)) fail(l, "spacing A must be > 0, got " + w[at + 3]);
+      t.spacing = number(l, w[at + 3], "spacing A");
+      if (!(t.spacing > 0)) fail(l, "spacing A must be > 0, got " + w[at + 3]);
     }
   }
 
   void cluster_body(const Line& l, const std::vector<std::string>& w, BodySpec& b) {
-    b.shape = "cluster";
+    b.templ.kind = TemplateSpec::Kind::Cluster;
     b.file = !w[1].empty() && w[1][0] == '/' ? w[1] : scene_directory() + w[1];
+    const size_t slash = b.file.find_last_of('/');
+    b.templ.name = "cluster " + b.file.substr(slash == std::string::npos ? 0 : slash + 1);
     body_count(l, w[2], b);
     std::vector<std::string> names;
     for (const SphereType& t : sc_.system.types) names.push_back(t.name);
@@ -413,8 +407,8 @@ class SceneReader {
     } catch (const Error& e) {
       fail(l, e.what());
     }
-    b.sphere_types = c.types;
-    b.positions = c.positions;
+    b.templ.sphere_types = c.types;
+    b.templ.positions = c.positions;
   }
 
   // body = sphere TYPE COUNT | body = cube K hollow|filled TYPE COUNT [A] | the shapes above | cluster FILE COUNT
@@ -425,27 +419,28 @@ class SceneReader {
     Shape kind;
     if ((w.size() == 4 || w.size() == 5) && shape_from_name(w[0], &kind) && kind != Shape::PlateletSquare &&
         kind != Shape::PlateletHex) {
-      b.kind = kind;
+      b.templ.shape = kind;
       shape_body(l, w, 1, b);
     } else if ((w.size() == 5 || w.size() == 6) && w[0] == "platelet") {
       if (w[1] != "square" && w[1] != "hex") fail(l, "platelet must be 'square' or 'hex', got '" + w[1] + "'");
-      b.kind = w[1] == "square" ? Shape::PlateletSquare : Shape::PlateletHex;
+      b.templ.shape = w[1] == "square" ? Shape::PlateletSquare : Shape::PlateletHex;
       shape_body(l, w, 2, b);
     } else if (w.size() == 3 && w[0] == "cluster") {
       cluster_body(l, w, b);
     } else if (w.size() == 3 && w[0] == "sphere") {
-      b.shape = "sphere";
-      b.type = type_of(l, w[1]);
+      b.templ.kind = TemplateSpec::Kind::Sphere;
+      b.templ.type = type_of(l, w[1]);
       body_count(l, w[2], b);
     } else if ((w.size() == 5 || w.size() == 6) && w[0] == "cube") {
-      b.shape = "cube";
-      b.k = static_cast<int>(integer(l, w[1], 2, 100, "K (spheres per edge)"));
+      TemplateSpec& t = b.templ;
+      t.kind = TemplateSpec::Kind::Cube;
+      t.k = static_cast<int>(integer(l, w[1], 2, 100, "K (spheres per edge)"));
       if (w[2] != "hollow" && w[2] != "filled") fail(l, "cube fill must be 'hollow' or 'filled', got '" + w[2] + "'");
-      b.hollow = w[2] == "hollow";
-      b.type = type_of(l, w[3]);
+      t.hollow = w[2] == "hollow";
+      t.type = type_of(l, w[3]);
       body_count(l, w[4], b);
-      if (w.size() == 6) b.a = number(l, w[5], "cube spacing A");
-      if (w.size() == 6 && !(b.a > 0)) fail(l, "cube spacing A must be > 0, got " + w[5]);
+      if (w.size() == 6) t.spacing = number(l, w[5], "cube spacing A");
+      if (w.size() == 6 && !(t.spacing > 0)) fail(l, "cube spacing A must be > 0, got " + w[5]);
     } else {
       fail(l, std::string(kBodyForms) + ", got '" + l.value + "'");
     }
@@ -565,31 +560,6 @@ class SceneReader {
                                       std::to_string(start_line_->number) + "; give either box or start_packing_fraction");
   }
 
-  // The random start (model/random_start.h): in box if given, else in the box of start_packing_fraction
-  // (default 0.1) of the bodies' particle volumes; spheres of different bodies at least (d_i + d_j)/2 apart,
-  // d the BH diameters.
-  void place_random(const std::vector<int>& counts) {
-    RandomStart start;
-    start.counts = counts;
-    for (size_t t = 0; t < sc_.system.types.size(); ++t) {
-      const SphereType& st = sc_.system.types[t];
-      start.type_diameters.push_back(bh_diameter(st.sigma, st.epsilon, self_exponent(static_cast<int>(t)), sc_.params.kT));
-    }
-    double bodies_volume = 0.0;
-    for (size_t t = 0; t < counts.size(); ++t) bodies_volume += counts[t] * sc_.system.templates[t].particle_volume;
-    start.box = start_line_ ? start_value_ : det_root(bodies_volume / start_fraction_, 3);
-    start.random_orientations = sc_.random_orientations;
-    start.attempts_per_body = start_attempts_;
-    start.kT = sc_.params.kT;
-    start.seed = sc_.params.seed;
-    try {
-      sc_.start_packing_fraction = place_randomly(sc_.system, start).packing_fraction;
-    } catch (const Error& e) {
-      fail(*start_kind_line_, std::string(e.what()) + "; lower start_packing_fraction (or enlarge box), raise "
-                                  "start_attempts, or use start = lattice");
-    }
-  }
-
   // ---- whole-file checks ----
 
   void check_whole_file() {
@@ -626,109 +596,60 @@ class SceneReader {
     p.r_cut /= u.length;
     start_value_ /= u.length;
     for (BodySpec& b : bodies_) {
-      b.a /= u.length;
-      for (Vec3& q : b.positions) q = (1.0 / u.length) * q;
+      b.templ.spacing /= u.length;
+      for (Vec3& q : b.templ.positions) q = (1.0 / u.length) * q;
     }
     if (pressure_line_ && pressure_line_->key == "beta_p") pressure_value_ *= u.length * u.length * u.length;
     if (pressure_line_ && pressure_line_->key == "pressure") pressure_value_ /= u.pressure;
   }
 
-  // ---- step 4: templates, pressure, lattice ----
+  // ---- step 4: the set-up, built as the C ABI builds it ----
 
-  // A type's own exponent: its n_pair self override if any, else n (as Simulation uses it).
-  int self_exponent(int type) const {
-    for (const ExponentOverride& o : sc_.params.n_overrides)
-      if (o.type_a == type && o.type_b == type) return o.n;
-    return sc_.params.n;
+  SetupDescription description() const {
+    SetupDescription d;
+    d.types = sc_.system.types;
+    d.volume = volume_;
+    d.params = sc_.params;
+    StartSpec& st = d.start;
+    for (const BodySpec& b : bodies_) {
+      d.templates.push_back(b.templ);
+      st.counts.push_back(b.count);
+    }
+    st.kind = sc_.start == "random" ? StartSpec::Kind::Random : StartSpec::Kind::Lattice;
+    if (start_line_ && start_line_->key == "box") st.box = start_value_;
+    if (start_line_ && start_line_->key == "lattice_spacing") st.lattice_spacing = start_value_;
+    st.packing_fraction = start_fraction_;
+    st.attempts_per_body = start_attempts_;
+    st.random_orientations = sc_.random_orientations;
+    if (pressure_line_) {
+      const std::string& key = pressure_line_->key;
+      const PressureKey k = key == "p_star" ? PressureKey::PStar : key == "beta_p" ? PressureKey::BetaP : PressureKey::Pressure;
+      d.pressure = GivenPressure{k, pressure_value_};
+    }
+    return d;
   }
 
   void build() {
-    Params& p = sc_.params;
-    std::vector<int> counts;
-    std::vector<double> diameters;
-    double largest_side = 0.0;
-    // Templates, one per body line, sized from the BH diameter of their sphere type.
-    for (const BodySpec& b : bodies_) {
-      const SphereType& t = sc_.system.types[b.type];
-      const int n = self_exponent(b.type);
-      double d = bh_diameter(t.sigma, t.epsilon, n, p.kT);
-      BodyTemplate tpl;
-      const double a = b.a > 0 ? b.a : contact_length(t.sigma, t.epsilon, n, p.kT);
-      if (b.shape == "sphere") {
-        tpl = make_sphere_template(b.type, d, sc_.system.types);
-        largest_side = std::max(largest_side, d);
-      } else if (b.shape == "cube") {
-        tpl = make_cube_template(b.type, b.k, a, b.hollow, d, sc_.system.types, volume_);
-        largest_side = std::max(largest_side, cube_side(b.k, a, d));
-      } else if (b.shape == "shape") {
-        tpl = make_shape_template(b.kind, b.type, b.k, a, d, sc_.system.types, volume_);
-        largest_side = std::max(largest_side, shape_size(b.kind, b.k, a, d));
-      } else {
-        cluster_template(b, tpl, d, largest_side);
-      }
-      sc_.system.templates.push_back(tpl);
-      counts.push_back(b.count);
-      diameters.push_back(d);
+    BuiltSetup built;
+    try {
+      built = build_setup(description());
+    } catch (const RandomStartError& e) {
+      fail(*start_kind_line_, std::string(e.what()) + "; lower start_packing_fraction (or enlarge box), raise "
+                                  "start_attempts, or use start = lattice");
     }
-    assign_size_volumes(sc_.system.templates, diameters);
-    place(counts, largest_side);
-    set_pressure();
+    sc_.system = std::move(built.system);
+    sc_.params = std::move(built.params);
+    sc_.size_volume_mean = built.size_volume_mean;
+    sc_.size_convention = built.sizes_are_d3 ? "d^3" : "particle volume";
+    if (pressure_line_) {
+      sc_.pressure_key = pressure_line_->key;
+      sc_.p_star = built.p_star;
+    }
+    sc_.lattice_spacing = built.lattice_spacing;
+    sc_.start_packing_fraction = built.start_packing_fraction;
+    Params& p = sc_.params;
     if (dt_auto_) p.dt = recommended_dt(sc_.system, p);
     if (sc_.report_every == 0) sc_.report_every = sc_.steps >= 10 ? sc_.steps / 10 : 1;
-  }
-
-  // A cluster's spheres are sized by their own types; d (for the size volume of a one-sphere cluster) is
-  // the largest diameter.
-  void cluster_template(const BodySpec& b, BodyTemplate& tpl, double& d, double& largest_side) const {
-    std::vector<double> diam;
-    for (int ty : b.sphere_types) {
-      const SphereType& st = sc_.system.types[ty];
-      diam.push_back(bh_diameter(st.sigma, st.epsilon, self_exponent(ty), sc_.params.kT));
-    }
-    const std::string stem = b.file.substr(b.file.find_last_of('/') == std::string::npos ? 0 : b.file.find_last_of('/') + 1);
-    tpl = make_cluster_template("cluster " + stem, b.sphere_types, b.positions, diam, sc_.system.types, volume_);
-    d = *std::max_element(diam.begin(), diam.end());
-    largest_side = std::max(largest_side, cluster_size(tpl, diam));
-  }
-
-  // SPEC section 3 (lib/model/reduced_pressure.h): the same bits as the C ABI's setup calls.
-  void set_pressure() {
-    Params& p = sc_.params;
-    bool only_spheres = true;
-    for (const BodyTemplate& t : sc_.system.templates) only_spheres = only_spheres && is_free_sphere(t);
-    sc_.size_volume_mean = mean_size_volume(sc_.system);
-    sc_.size_convention = only_spheres ? "d^3" : "particle volume";
-    if (!pressure_line_) return;
-    sc_.pressure_key = pressure_line_->key;
-    double beta_p = 0.0;
-    if (sc_.pressure_key == "p_star") {
-      sc_.p_star = pressure_value_;
-      beta_p = sc_.p_star / sc_.size_volume_mean;
-    } else {
-      beta_p = sc_.pressure_key == "beta_p" ? pressure_value_ : pressure_value_ / p.kT;
-      sc_.p_star = beta_p * sc_.size_volume_mean;
-    }
-    p.pressure = sc_.pressure_key == "pressure" ? pressure_value_ : beta_p * p.kT;
-  }
-
-  // Simple cubic start: lattice_spacing as given, box / cells per side, or 2 x the largest particle.
-  void place(const std::vector<int>& counts, double largest_side) {
-    if (sc_.start == "random") return place_random(counts);
-    const bool by_box = start_line_ && start_line_->key == "box";
-    int side = 1;
-    while (static_cast<long long>(side) * side * side < total_bodies_) ++side;
-    LatticeStart start;
-    start.counts = counts;
-    start.spacing = !start_line_ ? 2.0 * largest_side : by_box ? start_value_ / side : start_value_;
-    start.random_orientations = sc_.random_orientations;
-    start.kT = sc_.params.kT;
-    start.seed = sc_.params.seed;
-    place_on_lattice(sc_.system, start);
-    if (by_box) sc_.system.box = start_value_;  // exactly as given, not side x (L / side)
-    sc_.lattice_spacing = start.spacing;
-    double bodies_volume = 0.0;
-    for (size_t t = 0; t < counts.size(); ++t) bodies_volume += counts[t] * sc_.system.templates[t].particle_volume;
-    sc_.start_packing_fraction = bodies_volume / sc_.system.volume();
   }
 
   std::string name_;

@@ -1,0 +1,93 @@
+// The one place a set-up is built: from a plain description (sphere types, templates as asked for, the start,
+// the pressure as given) to the System and Params a Simulation starts from. The scene reader and the C ABI both
+// fill a SetupDescription and call build_setup, so a scene and the same set-up through the C calls give the same
+// bits by construction. Templates are only sized here, from the final n, n_pair overrides and kT: sizes depend on
+// all three, which a caller may set in any order.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "math/error.h"
+#include "model/params.h"
+#include "model/reduced_pressure.h"
+#include "model/shapes.h"
+#include "model/system.h"
+
+namespace fpk {
+
+// One body template as asked for, before its sphere sizes are known.
+struct TemplateSpec {
+  enum class Kind { Sphere, Cube, Shape, Cluster } kind = Kind::Sphere;
+  int type = 0;               // Sphere, Cube, Shape: the sphere type
+  int k = 3;                  // Cube: spheres per edge; Shape: its k (rings for platelet_hex)
+  bool hollow = true;         // Cube
+  Shape shape = Shape::Rod;   // Shape
+  double spacing = 0.0;       // Cube, Shape: a between neighbouring sites; 0 = the type's contact length
+  std::string name;           // Cluster
+  std::vector<int> sphere_types;  // Cluster
+  std::vector<Vec3> positions;    // Cluster, any frame
+  // Cluster: the particle volume as given (0 = unknown: p* and packing fractions then read NaN), or, when not
+  // given, computed from the spheres by the volume convention.
+  bool particle_volume_given = false;
+  double particle_volume = 0.0;
+};
+
+// Where the bodies start.
+struct StartSpec {
+  enum class Kind {
+    Lattice,  // simple cubic lattice (model/initial_config.h)
+    Random,   // random non-overlapping drop (model/random_start.h)
+    Given,    // bodies at the caller's centres and orientations
+  } kind = Kind::Lattice;
+  std::vector<int> counts;          // Lattice, Random: bodies per template, in template order
+  double lattice_spacing = 0.0;     // Lattice: 0 = box / cells per side if box is given, else 2 x the largest size
+  // Lattice: if > 0, the box side exactly, the spacing box / cells per side. Random: the box side; 0 = the box
+  // that holds the bodies' particle volumes at packing_fraction. Given: the box side, must be > 0.
+  double box = 0.0;
+  double packing_fraction = 0.1;    // Random with no box
+  uint64_t attempts_per_body = 1000;  // Random
+  bool random_orientations = false;   // Lattice, Random
+  std::vector<Body> bodies;           // Given: template, centre (wrapped into the box) and orientation
+};
+
+// The pressure as the caller gave it, in internal units.
+struct GivenPressure {
+  PressureKey key = PressureKey::PStar;
+  double value = 0.0;
+};
+
+struct SetupDescription {
+  std::vector<SphereType> types;
+  std::vector<TemplateSpec> templates;
+  VolumeConvention volume = VolumeConvention::Hull;  // of cube, shape and computed cluster templates
+  // n, n_overrides and kT size the templates, kT and seed draw the start; constant_pressure and pressure are
+  // set from `pressure`, everything else is passed through.
+  Params params;
+  std::optional<GivenPressure> pressure;  // none: constant volume
+  StartSpec start;
+};
+
+struct BuiltSetup {
+  System system;
+  Params params;                        // constant_pressure and pressure set from the description's pressure
+  double size_volume_mean = 0.0;        // <s> = sum_k x_k s_k over the bodies placed (NaN if a size is unknown)
+  double p_star = 0.0;                  // the reduced pressure, however given; 0 at constant volume
+  double lattice_spacing = 0.0;         // the lattice start's spacing; 0 for the other starts
+  double start_packing_fraction = 0.0;  // of the lattice or random start; 0 for given bodies
+  bool sizes_are_d3 = false;            // s_k = d_k^3 (only free spheres), else the particle volumes
+};
+
+// Thrown when the random start cannot place the bodies (place_randomly's message, unchanged), so that a caller
+// can add which of its own settings to change; every other problem is a plain Error.
+struct RandomStartError : Error {
+  using Error::Error;
+};
+
+// Builds the templates in order (sized by the Barker-Henderson diameter of each type's own exponent at kT), sets
+// their size volumes, places the bodies and converts the pressure. Throws Error on a set-up it cannot build.
+BuiltSetup build_setup(const SetupDescription& d);
+
+}  // namespace fpk
