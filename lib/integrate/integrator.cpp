@@ -107,33 +107,8 @@ void kick_linear(System& s, const BodyLoads& loads, double h, ThreadPool* pool) 
   });
 }
 
-double verlet_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
-                   ThreadPool* pool, KineticCache* cache) {
-  const double h = p.dt, half = 0.5 * p.dt;
-  if (p.constant_pressure) {
-    const double k = cache && cache->step == s.step ? cache->kinetic_x2 : translational_kinetic_x2(s, p.kT, pool);
-    barostat_kick(s, s.bodies.size(), p, (k + loads.virial) / (3.0 * s.volume()), half);
-  }
-  kick_rotate_drift(s, loads, half, h, pool);
-  ++s.step;
-  compute_loads(s, loads);
-  const double kinetic_x2 = kick_and_sum_kinetic(s, loads, half, p.kT, pool);
-  if (cache) *cache = KineticCache{s.step, kinetic_x2};
-  const double pressure = (kinetic_x2 + loads.virial) / (3.0 * s.volume());
-  barostat_kick(s, s.bodies.size(), p, pressure, half);
-  return pressure;
-}
-
-double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
-                     ThreadPool* pool) {
-  const double h = p.dt;
-  compute_loads(s, loads);
-  // Kinetic part of p(t) from the mean of the momenta on either side of t.
-  const double k_before = translational_kinetic_x2(s, p.kT, pool);
-  kick_linear(s, loads, h, pool);
-  const double k_after = translational_kinetic_x2(s, p.kT, pool);
-  const double pressure = (0.5 * (k_before + k_after) + loads.virial) / (3.0 * s.volume());
-  barostat_kick(s, s.bodies.size(), p, pressure, h);
+// Fincham's implicit quaternion step for every rotating body, its space-frame angular momentum kicked by h tau.
+void rotate_leapfrog(System& s, const BodyLoads& loads, double h) {
   for (size_t i = 0; i < s.bodies.size(); ++i) {
     Body& b = s.bodies[i];
     const BodyTemplate& t = s.templates[b.templ];
@@ -145,14 +120,15 @@ double leapfrog_step(System& s, const Params& p, BodyLoads& loads, const LoadsFu
     b.q = fincham_quaternion_step(b.q, j_now, j_half, t.inertia, h);
     b.pi = conjugate_momentum(b.q, rotation(b.q).transposed() * j_half);
   }
+}
+
+void drift(System& s, double h, ThreadPool* pool) {
   const Drift d(s, h);
   const std::vector<double> inv_mass = inverse_masses(s);
   parallel_ranges(pool, s.bodies.size(), [&](size_t lo, size_t hi) {
     for (size_t i = lo; i < hi; ++i) d.apply(s.bodies[i], inv_mass[s.bodies[i].templ]);
   });
   s.box = d.box;
-  ++s.step;
-  return pressure;
 }
 
 // The point-body passes: each is the body loop above with the body's R and P read from and written back to the
@@ -226,32 +202,7 @@ double points_kick_and_sum_kinetic(const System& s, const PointBodies& b, double
   });
 }
 
-// points() is asked again after every force evaluation: a neighbour-list rebuild moves the slot arrays.
-double points_verlet_step(System& s, const PointView& points, const Params& p, BodyLoads& loads,
-                          const LoadsFunction& compute_loads, ThreadPool* pool, KineticCache* cache) {
-  const double h = p.dt, half = 0.5 * p.dt;
-  const size_t n = points().count;
-  if (p.constant_pressure) {
-    const double k =
-        cache && cache->step == s.step ? cache->kinetic_x2 : translational_kinetic_x2(points(), s, p.kT, pool);
-    barostat_kick(s, n, p, (k + loads.virial) / (3.0 * s.volume()), half);
-  }
-  points_kick_drift(s, points(), true, half, h, pool);
-  ++s.step;
-  compute_loads(s, loads);
-  const double kinetic_x2 = points_kick_and_sum_kinetic(s, points(), half, p.kT, pool);
-  if (cache) *cache = KineticCache{s.step, kinetic_x2};
-  const double pressure = (kinetic_x2 + loads.virial) / (3.0 * s.volume());
-  barostat_kick(s, n, p, pressure, half);
-  return pressure;
-}
-
-double points_leapfrog_step(System& s, const PointView& points, const Params& p, BodyLoads& loads,
-                            const LoadsFunction& compute_loads, ThreadPool* pool) {
-  const double h = p.dt;
-  compute_loads(s, loads);
-  const PointBodies b = points();
-  const double k_before = translational_kinetic_x2(b, s, p.kT, pool);
+void points_kick(const PointBodies& b, double h, ThreadPool* pool) {
   parallel_ranges(pool, b.count, [&](size_t lo, size_t hi) {
     for (size_t j = lo; j < hi; ++j) {
       const PointSlot slot{b, j};
@@ -260,12 +211,89 @@ double points_leapfrog_step(System& s, const PointView& points, const Params& p,
       slot.set_P(P);
     }
   });
-  const double k_after = translational_kinetic_x2(b, s, p.kT, pool);
+}
+
+// The two kinds of state the schedules below advance, each with the passes a schedule asks of it. A pass covers
+// all bodies (on the pool's threads, or vectorised over ranges of slots), so the schedule is written once and no
+// call per body goes through it.
+
+// Rigid bodies in System::bodies, with their forces and torques in the loads.
+struct RigidBodies {
+  System& s;
+  size_t count() const { return s.bodies.size(); }
+  double kinetic_x2(double kT, ThreadPool* pool) const { return translational_kinetic_x2(s, kT, pool); }
+  void kick_rotate_drift(const BodyLoads& loads, double half, double h, ThreadPool* pool) const {
+    fpk::kick_rotate_drift(s, loads, half, h, pool);
+  }
+  double kick_and_sum_kinetic(const BodyLoads& loads, double half, double kT, ThreadPool* pool) const {
+    return fpk::kick_and_sum_kinetic(s, loads, half, kT, pool);
+  }
+  void kick(const BodyLoads& loads, double h, ThreadPool* pool) const { kick_linear(s, loads, h, pool); }
+  void rotate_leapfrog(const BodyLoads& loads, double h) const { fpk::rotate_leapfrog(s, loads, h); }
+  void drift(double h, ThreadPool* pool) const { fpk::drift(s, h, pool); }
+};
+
+// Free spheres in their slot arrays, their forces read through the view (the loads carry none). points() is
+// asked again for every pass: a force evaluation (a neighbour-list rebuild) moves the slot arrays.
+struct FreeSpheres {
+  System& s;
+  const PointView& points;
+  size_t count() const { return points().count; }
+  double kinetic_x2(double kT, ThreadPool* pool) const { return translational_kinetic_x2(points(), s, kT, pool); }
+  void kick_rotate_drift(const BodyLoads&, double half, double h, ThreadPool* pool) const {
+    points_kick_drift(s, points(), true, half, h, pool);  // free spheres never rotate
+  }
+  double kick_and_sum_kinetic(const BodyLoads&, double half, double kT, ThreadPool* pool) const {
+    return points_kick_and_sum_kinetic(s, points(), half, kT, pool);
+  }
+  void kick(const BodyLoads&, double h, ThreadPool* pool) const { points_kick(points(), h, pool); }
+  void rotate_leapfrog(const BodyLoads&, double) const {}
+  void drift(double h, ThreadPool* pool) const { points_kick_drift(s, points(), false, 0.0, h, pool); }
+};
+
+// NO_SQUISH velocity Verlet (see integrator.h), for either kind of state.
+template <class Bodies>
+double verlet_step(const Bodies& bodies, System& s, const Params& p, BodyLoads& loads,
+                   const LoadsFunction& compute_loads, ThreadPool* pool, KineticCache* cache) {
+  const double h = p.dt, half = 0.5 * p.dt;
+  const size_t n = bodies.count();
+  if (p.constant_pressure) {
+    const double k = cache && cache->step == s.step ? cache->kinetic_x2 : bodies.kinetic_x2(p.kT, pool);
+    barostat_kick(s, n, p, (k + loads.virial) / (3.0 * s.volume()), half);
+  }
+  bodies.kick_rotate_drift(loads, half, h, pool);
+  ++s.step;
+  compute_loads(s, loads);
+  const double kinetic_x2 = bodies.kick_and_sum_kinetic(loads, half, p.kT, pool);
+  if (cache) *cache = KineticCache{s.step, kinetic_x2};
+  const double pressure = (kinetic_x2 + loads.virial) / (3.0 * s.volume());
+  barostat_kick(s, n, p, pressure, half);
+  return pressure;
+}
+
+// Fincham's leapfrog (see integrator.h), for either kind of state.
+template <class Bodies>
+double leapfrog_step(const Bodies& bodies, System& s, const Params& p, BodyLoads& loads,
+                     const LoadsFunction& compute_loads, ThreadPool* pool) {
+  const double h = p.dt;
+  compute_loads(s, loads);
+  // Kinetic part of p(t) from the mean of the momenta on either side of t.
+  const double k_before = bodies.kinetic_x2(p.kT, pool);
+  bodies.kick(loads, h, pool);
+  const double k_after = bodies.kinetic_x2(p.kT, pool);
   const double pressure = (0.5 * (k_before + k_after) + loads.virial) / (3.0 * s.volume());
-  barostat_kick(s, b.count, p, pressure, h);
-  points_kick_drift(s, b, false, 0.0, h, pool);
+  barostat_kick(s, bodies.count(), p, pressure, h);
+  bodies.rotate_leapfrog(loads, h);
+  bodies.drift(h, pool);
   ++s.step;
   return pressure;
+}
+
+template <class Bodies>
+double step_with(const Bodies& bodies, System& s, const Params& p, BodyLoads& loads,
+                 const LoadsFunction& compute_loads, ThreadPool* pool, KineticCache* cache) {
+  return p.integrator == Integrator::FinchamLeapfrog ? leapfrog_step(bodies, s, p, loads, compute_loads, pool)
+                                                     : verlet_step(bodies, s, p, loads, compute_loads, pool, cache);
 }
 
 }  // namespace
@@ -278,8 +306,7 @@ double translational_kinetic_x2(const PointBodies& b, const System& s, double kT
 
 double advance_points(System& s, const PointView& points, const Params& p, BodyLoads& loads,
                       const LoadsFunction& compute_loads, ThreadPool* pool, KineticCache* cache) {
-  return p.integrator == Integrator::FinchamLeapfrog ? points_leapfrog_step(s, points, p, loads, compute_loads, pool)
-                                                     : points_verlet_step(s, points, p, loads, compute_loads, pool, cache);
+  return step_with(FreeSpheres{s, points}, s, p, loads, compute_loads, pool, cache);
 }
 
 double translational_kinetic_x2(const System& s, double kT, ThreadPool* pool) {
@@ -293,8 +320,7 @@ double instantaneous_pressure(const System& s, double virial, double kT, ThreadP
 
 double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads, ThreadPool* pool,
                KineticCache* cache) {
-  return p.integrator == Integrator::FinchamLeapfrog ? leapfrog_step(s, p, loads, compute_loads, pool)
-                                                     : verlet_step(s, p, loads, compute_loads, pool, cache);
+  return step_with(RigidBodies{s}, s, p, loads, compute_loads, pool, cache);
 }
 
 }  // namespace fpk

@@ -86,7 +86,8 @@ struct PointBodies {
 // current state on entry and hold those of the new state on return. For FinchamLeapfrog
 // they are recomputed at the start. Returns the pressure p(t) the barostat used last.
 // The per-body updates run on the pool's threads (over fixed body ranges); the sums over bodies are exact, so the
-// result does not depend on the thread count or on the order of the bodies.
+// result does not depend on the thread count or on the order of the bodies. Each scheme's schedule is written once
+// (integrator.cpp), over the passes of either state: the bodies here, the free spheres of advance_points().
 // cache (optional) carries sum P^2 / M from one velocity Verlet step to the next; pass the same one to every
 // step of a run, and only to steps of one run.
 double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
