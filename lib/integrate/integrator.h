@@ -54,7 +54,7 @@ double translational_kinetic_x2(const System& s, double kT, ThreadPool* pool = n
 double instantaneous_pressure(const System& s, double virial, double kT, ThreadPool* pool = nullptr);
 
 // Free spheres stored by slot: the compact state of a scene whose every body is one sphere at its centre
-// (sim/simulation.h). Slot j holds a body at (x, y, z)[j] with momentum (px, py, pz)[j] and template templ[j];
+// (sim/compact_spheres.h). Slot j holds a body at (x, y, z)[j] with momentum (px, py, pz)[j] and template templ[j];
 // the force on it is fixed_force[3 j + c] * fixed_to_force, or saved_force[id[j]] while saved_force is not empty
 // (forces carried over by body id: a restart, a relaxation, a thread change). Free spheres never rotate.
 struct PointBodies {

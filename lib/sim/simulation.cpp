@@ -14,6 +14,7 @@
 #include "model/reduced_pressure.h"
 #include "model/sizes.h"
 #include "parallel/thread_pool.h"
+#include "sim/slot_order.h"
 
 namespace fpk {
 
@@ -47,21 +48,17 @@ Simulation::Simulation(System system, Params params, const BodyLoads* restored)
   validate();
   count_bodies();
   configure_machinery();
+  if (restored) loads_ = *restored;  // (the compact state carries the forces by id)
   configure_slots(/*allow_compact=*/true);  // before the list allocates: the bodies are gone by then
   update_spheres(sys_);
   rebuild_neighbours(sys_.box);
   const bool relax_due = !restored && sys_.step == 0 && examine_start();
   if (relax_due && compact_) expand();  // the start-up relaxation runs on the full form
+  const bool deep_overlap = relax_due && relax_.force_before * scale_.force_unit >= scale_.max_pair_force &&
+                            relax_.force_before * kRelaxMinScale <= kRelaxStartForce;
   if (restored) {
-    if (compact_) {
-      saved_force_ = restored->force;
-      loads_.virial = restored->virial;
-      loads_.energy = restored->energy;
-    } else {
-      loads_ = *restored;
-    }
-  } else if (relax_due && relax_.force_before * scale_.force_unit >= scale_.max_pair_force &&
-             relax_.force_before * kRelaxMinScale <= kRelaxStartForce) {
+    // the forces came with the state
+  } else if (deep_overlap) {
     // The start overlaps so deeply that its forces do not fit the fixed point, but a relaxation can
     // resolve it: relax_start() computes the forces after it. (Shallower overlaps get their forces here
     // as always and are relaxed at the first step; deeper ones throw the overflow error here.)
@@ -73,8 +70,11 @@ Simulation::Simulation(System system, Params params, const BodyLoads* restored)
     loads_.force.assign(sys_.bodies.size(), Vec3());
     loads_.torque.assign(sys_.bodies.size(), Vec3());
   }
-  last_pressure_ = compact_ ? (translational_kinetic_x2(points(), sys_, par_.kT) + loads_.virial) / (3.0 * sys_.volume())
-                            : instantaneous_pressure(sys_, loads_.virial, par_.kT);
+  last_pressure_ = (kinetic_x2() + loads_.virial) / (3.0 * sys_.volume());
+}
+
+double Simulation::kinetic_x2() const {
+  return compact_ ? compact_->kinetic_x2(sys_, par_.kT, nullptr) : translational_kinetic_x2(sys_, par_.kT);
 }
 
 Simulation::~Simulation() = default;
@@ -200,40 +200,16 @@ void release(std::vector<T>& v) { std::vector<T>().swap(v); }
 }  // namespace
 
 void Simulation::configure_slots(bool allow_compact) {
-  compact_ = allow_compact && compactable_;
-  if (compact_) {
-    const size_t n = sys_.bodies.size();
-    slot_id_.resize(n);
-    sphere_type_.resize(n);
-    slot_template_.resize(n);
-    for (std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_}) v->resize(n);
-    for (size_t i = 0; i < n; ++i) {
-      const Body& b = sys_.bodies[i];
-      slot_id_[i] = static_cast<uint32_t>(i);
-      sphere_type_[i] = sys_.templates[b.templ].sphere_types[0];
-      slot_template_[i] = b.templ;
-      x_[i] = b.R.x; y_[i] = b.R.y; z_[i] = b.R.z;
-      px_[i] = b.P.x; py_[i] = b.P.y; pz_[i] = b.P.z;
-    }
-    point_q_ = sys_.bodies[0].q;
-    point_pi_ = sys_.bodies[0].pi;
-    if (!loads_.force.empty()) saved_force_ = std::move(loads_.force);  // forces by id, until the next evaluation
+  if (allow_compact && compactable_) {
+    compact_.emplace(sys_, std::move(loads_.force), velocity_is_momentum_);  // it takes the bodies
     release(loads_.force);
     release(loads_.torque);
-    release(sys_.bodies);
-    for (std::vector<double>* v : {&ox_, &oy_, &oz_}) release(*v);
-    if (velocity_is_momentum_)
-      for (std::vector<double>* v : {&vx_, &vy_, &vz_}) release(*v);
-    else
-      for (std::vector<double>* v : {&vx_, &vy_, &vz_}) v->assign(n, 0.0);
-    release(sphere_body_);
-    release(slot_of_);
-    release(body_first_);
+    for (std::vector<double>* v : {&x_, &y_, &z_, &ox_, &oy_, &oz_, &vx_, &vy_, &vz_}) release(*v);
+    for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_}) release(*v);
+    for (std::vector<uint32_t>* v : {&slot_id_, &slot_of_, &body_first_}) release(*v);
     return;
   }
-  for (std::vector<double>* v : {&px_, &py_, &pz_}) release(*v);
-  release(slot_template_);
-  release(saved_force_);
+  compact_.reset();
   sphere_body_.clear();
   sphere_type_.clear();
   body_first_.clear();
@@ -260,7 +236,7 @@ void Simulation::set_threads(int threads) {
   require(threads >= 1 && threads <= 1024, "threads: must be in 1..1024, got " + std::to_string(threads));
   par_.threads = threads;
   // The compact state's forces are by slot, and the rebuild below moves the slots: carry them by id.
-  if (compact_ && saved_force_.empty() && !out_.f.empty()) saved_force_ = point_forces_by_id();
+  if (compact_) compact_->carry_forces_by_id(out_.f, scale_.fixed_to_force);
   configure_machinery();
   update_spheres(sys_);
   rebuild_neighbours(sys_.box);
@@ -276,53 +252,34 @@ void Simulation::expand() {
   rebuild_neighbours(sys_.box);
 }
 
-PointBodies Simulation::points() {
-  return {x_.data(), y_.data(), z_.data(), px_.data(), py_.data(), pz_.data(), slot_template_.data(),
-          slot_id_.data(), slot_id_.size(), &out_.f, scale_.fixed_to_force, &saved_force_, &drift_finite_, &forces_cleared_};
-}
+PointBodies Simulation::points() { return compact_->view(out_.f, scale_.fixed_to_force); }
 
 void Simulation::for_each_body(const std::function<void(const Body&, const Vec3&, const Vec3&)>& fn) const {
-  if (!compact_) {
-    for (size_t i = 0; i < sys_.bodies.size(); ++i)
-      fn(sys_.bodies[i], i < loads_.force.size() ? loads_.force[i] : Vec3(), loads_.torque_of(i));
+  if (compact_) {
+    compact_->for_each_body([&](const Body& b, const Vec3& force) { fn(b, force, Vec3()); }, out_.f,
+                            scale_.fixed_to_force);
     return;
   }
-  const size_t n = slot_id_.size();
-  std::vector<uint32_t> slot_of(n);
-  for (size_t j = 0; j < n; ++j) slot_of[slot_id_[j]] = static_cast<uint32_t>(j);
-  const PointBodies b = const_cast<Simulation*>(this)->points();  // read only
-  for (size_t id = 0; id < n; ++id) {
-    const size_t j = slot_of[id];
-    const Body body{slot_template_[j], Vec3(x_[j], y_[j], z_[j]), Vec3(px_[j], py_[j], pz_[j]), point_q_, point_pi_};
-    fn(body, b.force(j), Vec3());
-  }
+  for (size_t i = 0; i < sys_.bodies.size(); ++i)
+    fn(sys_.bodies[i], i < loads_.force.size() ? loads_.force[i] : Vec3(), loads_.torque_of(i));
 }
 
 std::vector<Vec3> Simulation::point_forces_by_id() const {
-  std::vector<Vec3> f(body_count_);
-  const PointBodies b = const_cast<Simulation*>(this)->points();  // read only
-  for (size_t j = 0; j < b.count; ++j) f[b.id[j]] = b.force(j);
-  return f;
+  return compact_->forces_by_id(out_.f, scale_.fixed_to_force);
 }
 
 const System& Simulation::system() const {
-  if (compact_ && sys_.bodies.size() != body_count_) {
-    sys_.bodies.resize(body_count_);
-    for (size_t j = 0; j < slot_id_.size(); ++j)
-      sys_.bodies[slot_id_[j]] =
-          Body{slot_template_[j], Vec3(x_[j], y_[j], z_[j]), Vec3(px_[j], py_[j], pz_[j]), point_q_, point_pi_};
-  }
+  if (compact_ && sys_.bodies.size() != body_count_) compact_->write_bodies(sys_.bodies);
   return sys_;
 }
 
 size_t Simulation::state_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   // (not the bodies system() builds for a compact state: they go at the next step)
-  size_t total = (compact_ ? 0 : bytes(sys_.bodies)) + bytes(loads_.force) + bytes(loads_.torque) +
-                 bytes(saved_force_) + bytes(out_.f);
-  for (const std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_, &vx_, &vy_, &vz_, &ox_, &oy_, &oz_})
-    total += bytes(*v);
-  for (const std::vector<int32_t>* v : {&sphere_body_, &sphere_type_, &slot_template_}) total += bytes(*v);
+  size_t total = (compact_ ? compact_->bytes() : bytes(sys_.bodies)) + bytes(loads_.force) + bytes(loads_.torque) +
+                 bytes(out_.f);
+  for (const std::vector<double>* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &ox_, &oy_, &oz_}) total += bytes(*v);
+  for (const std::vector<int32_t>* v : {&sphere_body_, &sphere_type_}) total += bytes(*v);
   for (const std::vector<uint32_t>* v : {&slot_id_, &slot_of_, &body_first_}) total += bytes(*v);
   return total;
 }
@@ -337,14 +294,8 @@ const BodyLoads& Simulation::loads() const {
 }
 
 void Simulation::update_spheres(const System& s) {
-  if (compact_) {  // the positions are the slot arrays themselves; v = P / M unless that is P's bits
-    if (velocity_is_momentum_) return;
-    parallel_ranges(pool_.get(), x_.size(), [&](size_t lo, size_t hi) {
-      for (size_t j = lo; j < hi; ++j) {
-        const double inv_m = inv_mass_[slot_template_[j]];
-        vx_[j] = inv_m * px_[j]; vy_[j] = inv_m * py_[j]; vz_[j] = inv_m * pz_[j];
-      }
-    });
+  if (compact_) {  // the positions are the slot arrays themselves
+    compact_->update_velocities(inv_mass_, pool_.get());
     return;
   }
   if (point_bodies_) {
@@ -397,9 +348,8 @@ void Simulation::update_spheres(const System& s) {
 void Simulation::compute_loads(const System& s, BodyLoads& loads) { compute_loads_with(s, loads, forces_, par_.seed); }
 
 SphereCoords Simulation::coords() const {
-  // A point body's id is its sphere's id: the ids serve as body numbers (they are below 2^31, see validate()).
-  const int32_t* body = compact_ ? reinterpret_cast<const int32_t*>(slot_id_.data()) : sphere_body_.data();
-  return {x_.data(), y_.data(), z_.data(), body, sphere_type_.data(), x_.size(), slot_id_.data()};
+  if (compact_) return compact_->coords();
+  return {x_.data(), y_.data(), z_.data(), sphere_body_.data(), sphere_type_.data(), x_.size(), slot_id_.data()};
 }
 
 void Simulation::rebuild_neighbours(double box) {
@@ -408,33 +358,28 @@ void Simulation::rebuild_neighbours(double box) {
   {  // the sort's scratch arrays are gone before the list build allocates its own
     std::vector<uint32_t> order;
     list_.spatial_order(coords(), box, order, pool_.get());
-    const size_t n = order.size();
-    auto permute = [&](auto& v, auto& tmp) {
-      tmp.resize(n);
-      parallel_ranges(pool_.get(), n, [&](size_t lo, size_t hi) {
-        for (size_t k = lo; k < hi; ++k) tmp[k] = v[order[k]];
-      });
-      v.swap(tmp);
-    };
-    std::vector<double> tmp;
-    for (std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_, &vx_, &vy_, &vz_, &ox_, &oy_, &oz_})
-      if (v->size() == n) permute(*v, tmp);  // the arrays this form of the state keeps (see configure_slots)
-    std::vector<int32_t> itmp;
-    for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_, &slot_template_})
-      if (v->size() == n) permute(*v, itmp);
-    std::vector<uint32_t> ids;
-    permute(slot_id_, ids);
-    if (!compact_)
+    if (compact_) {
+      compact_->reorder(order, pool_.get());
+    } else {
+      const size_t n = order.size();
+      std::vector<double> tmp;
+      for (std::vector<double>* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &ox_, &oy_, &oz_})
+        if (v->size() == n) reorder_slots(*v, order, tmp, pool_.get());  // (no offsets when no body rotates)
+      std::vector<int32_t> itmp;
+      for (std::vector<int32_t>* v : {&sphere_body_, &sphere_type_}) reorder_slots(*v, order, itmp, pool_.get());
+      std::vector<uint32_t> ids;
+      reorder_slots(slot_id_, order, ids, pool_.get());
       parallel_ranges(pool_.get(), n, [&](size_t lo, size_t hi) {
         for (size_t k = lo; k < hi; ++k) slot_of_[slot_id_[k]] = static_cast<uint32_t>(k);
       });
+    }
   }
   list_.build(coords(), box, pool_.get());
 }
 
 void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForces& forces, uint64_t seed) {
   if (par_.guards) {  // before the neighbour list sees a non-finite position
-    if (compact_) guard_point_state(points(), s, par_, list_.max_cut(), pool_.get(), std::exchange(drift_finite_, false));
+    if (compact_) guard_point_state(points(), s, par_, list_.max_cut(), pool_.get(), compact_->take_drift_finite());
     else guard_state(s, par_, list_.max_cut(), pool_.get());
   } else if (!(s.box > 2.0 * list_.max_cut())) {  // the message is only built when it is needed
     throw GuardError("step " + std::to_string(s.step) + ": the box (side " + std::to_string(s.box) +
@@ -449,10 +394,9 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
   const SphereCoords coords = this->coords();
   times_.neighbour += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  const bool v_is_p = compact_ && velocity_is_momentum_;
-  PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), v_is_p ? px_.data() : vx_.data(),
-                v_is_p ? py_.data() : vy_.data(), v_is_p ? pz_.data() : vz_.data(), rigid_offsets_,
-                s.box, s.step, seed, compact_ && std::exchange(forces_cleared_, false)};
+  const SlotVelocities v = compact_ ? compact_->velocities() : SlotVelocities{vx_.data(), vy_.data(), vz_.data()};
+  PairInputs in{coords, ox_.data(), oy_.data(), oz_.data(), v.x, v.y, v.z, rigid_offsets_,
+                s.box, s.step, seed, compact_ && compact_->take_forces_cleared()};
   forces.compute(in, list_, *pool_, out_);
   pool_->prefer_split(forces.thread_bounds());  // the passes over the spheres follow the pair loop's threads
   times_.pair += seconds_since(t0);
@@ -461,7 +405,7 @@ void Simulation::compute_loads_with(const System& s, BodyLoads& loads, PairForce
   loads.energy = par_.compute_energy ? static_cast<double>(out_.energy) * scale_.fixed_to_energy
                                      : std::numeric_limits<double>::quiet_NaN();
   if (compact_) {  // the integrator reads the forces from out_ (PointBodies)
-    release(saved_force_);
+    compact_->forces_evaluated();
     return;
   }
 
@@ -514,11 +458,13 @@ void Simulation::step() {
   const auto t0 = std::chrono::steady_clock::now();
   const Params& p = step_params(par_, compression_, sys_.step, step_par_);
   const LoadsFunction loads_fn = [this](const System& s, BodyLoads& l) { compute_loads(s, l); };
-  struct ForgetDrift {  // the drift's findings are for this step's force evaluation only, also if it throws
-    bool &finite, &cleared;
-    ~ForgetDrift() { finite = cleared = false; }
-  } forget{drift_finite_, forces_cleared_};
-  drift_finite_ = forces_cleared_ = false;
+  struct ForgetFindings {  // the passes' findings are for this step's force evaluation only, also if it throws
+    CompactSpheres* compact;
+    ~ForgetFindings() {
+      if (compact) compact->forget_step_findings();
+    }
+  } forget{compact_ ? &*compact_ : nullptr};
+  if (compact_) compact_->forget_step_findings();
   last_pressure_ = compact_ ? advance_points(sys_, [this] { return points(); }, p, loads_, loads_fn, pool_.get(), &kinetic_cache_)
                             : advance(sys_, p, loads_, loads_fn, pool_.get(), &kinetic_cache_);
   if (par_.guards && sys_.step % kGuardEvery == 0 && sys_.step > kGuardSettleSteps) {
@@ -571,29 +517,30 @@ Observables Simulation::observables() const {
   // Sums that do not depend on the order of the bodies: exact kinetic sums (integrate/exact_sum.h), on the
   // pool's threads (the guards ask every 10 steps; one thread's pass was 0.5% of a two-thread step at 32000
   // spheres), and the particle volume as count x volume per template.
-  const size_t parts = pool_ ? pool_->size() : 1;
-  std::vector<OnOwnLine<ExactSum>> trans_part(parts, {ExactSum(par_.kT)}), rot_part(parts, {ExactSum(par_.kT)});
-  parallel_chunks(pool_.get(), compact_ ? px_.size() : sys_.bodies.size(), [&](size_t lo, size_t hi, int t) {
-    ExactSum& trans = trans_part[t].value;
-    if (compact_) {
-      for (size_t j = lo; j < hi; ++j)
-        trans.add(norm2(Vec3(px_[j], py_[j], pz_[j])) / sys_.templates[slot_template_[j]].mass);
-      return;
-    }
-    for (size_t i = lo; i < hi; ++i) {
-      const Body& b = sys_.bodies[i];
-      const BodyTemplate& tb = sys_.templates[b.templ];
-      trans.add(norm2(b.P) / tb.mass);
-      if (tb.rotates()) {
-        const Vec3 L = body_angular_momentum(b);
-        rot_part[t].value.add(dot(L, angular_velocity(L, tb.inertia)));
+  double k_trans2 = 0.0, k_rot2 = 0.0;  // (free spheres do not rotate)
+  if (compact_) {
+    k_trans2 = compact_->kinetic_x2(sys_, par_.kT, pool_.get());
+  } else {
+    const size_t parts = pool_ ? pool_->size() : 1;
+    std::vector<OnOwnLine<ExactSum>> trans_part(parts, {ExactSum(par_.kT)}), rot_part(parts, {ExactSum(par_.kT)});
+    parallel_chunks(pool_.get(), sys_.bodies.size(), [&](size_t lo, size_t hi, int t) {
+      for (size_t i = lo; i < hi; ++i) {
+        const Body& b = sys_.bodies[i];
+        const BodyTemplate& tb = sys_.templates[b.templ];
+        trans_part[t].value.add(norm2(b.P) / tb.mass);
+        if (tb.rotates()) {
+          const Vec3 L = body_angular_momentum(b);
+          rot_part[t].value.add(dot(L, angular_velocity(L, tb.inertia)));
+        }
       }
+    });
+    ExactSum trans(par_.kT), rot(par_.kT);
+    for (size_t t = 0; t < parts; ++t) {
+      trans.add(trans_part[t].value);
+      rot.add(rot_part[t].value);
     }
-  });
-  ExactSum trans(par_.kT), rot(par_.kT);
-  for (size_t t = 0; t < parts; ++t) {
-    trans.add(trans_part[t].value);
-    rot.add(rot_part[t].value);
+    k_trans2 = trans.value();
+    k_rot2 = rot.value();
   }
   const int rot_dof = rot_dof_;
   const std::vector<long long>& count = template_count_;
@@ -604,7 +551,6 @@ Observables Simulation::observables() const {
     vp += static_cast<double>(count[k]) * sys_.templates[k].particle_volume;
     volumes_known = volumes_known && sys_.templates[k].particle_volume > 0.0;
   }
-  const double k_trans2 = trans.value(), k_rot2 = rot.value();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double nb = static_cast<double>(body_count_);
   o.packing_fraction = volumes_known ? vp / o.volume : nan;

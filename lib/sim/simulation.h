@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "model/system.h"
 #include "neighbor/verlet_list.h"
 #include "parallel/thread_pool.h"
+#include "sim/compact_spheres.h"
 #include "sim/compression.h"
 #include "sim/guards.h"
 #include "sim/relaxation.h"
@@ -74,9 +76,9 @@ class Simulation {
   // reference, not a copy of the bodies across steps. Not thread-safe (no Simulation call is).
   const System& system() const;
   size_t body_count() const { return body_count_; }
-  size_t sphere_count() const { return slot_id_.size(); }
+  size_t sphere_count() const { return slot_ids().size(); }
   // True while the bodies are held in the compact state of free spheres (see compact_ below).
-  bool compact_state() const { return compact_; }
+  bool compact_state() const { return compact_.has_value(); }
   // Bytes the state arrays hold between steps: bodies, slot arrays, the forces (the first thread's sums) - not the
   // neighbour list, the other threads' force buffers, or the bodies system() builds for a compact state.
   size_t state_bytes() const;
@@ -92,7 +94,7 @@ class Simulation {
   const BodyLoads& loads() const;
   // Fixed-point forces on the sphere slots at the last force evaluation; slot_ids()[k] is the sphere in slot k.
   const PairOutputs& sphere_forces() const { return out_; }
-  const std::vector<uint32_t>& slot_ids() const { return slot_id_; }
+  const std::vector<uint32_t>& slot_ids() const { return compact_ ? compact_->ids() : slot_id_; }
 
   const PhaseTimes& phase_times() const { return times_; }
 
@@ -111,7 +113,7 @@ class Simulation {
   void configure_machinery();  // cutoffs, fixed-point scale, pair forces, neighbour list, threads
   void configure_slots(bool allow_compact);  // the slot arrays from sys_.bodies, in id order
   void expand();               // compact -> sys_.bodies and the full slot arrays (for the start-up relaxation)
-  PointBodies points();
+  PointBodies points();        // the compact state's view, with the pair loop's forces
   // Calls fn(body, force, torque) for every body in id order, in either form of the state.
   void for_each_body(const std::function<void(const Body&, const Vec3&, const Vec3&)>& fn) const;
   std::vector<Vec3> point_forces_by_id() const;
@@ -130,8 +132,9 @@ class Simulation {
   VerletList list_;
   PairForces forces_;
   PairOutputs out_;
-  BodyLoads loads_;  // compact: only the virial and energy (the forces are out_'s, or saved_force_)
+  BodyLoads loads_;  // compact: only the virial and energy (the forces are out_'s, or carried by compact_)
   mutable BodyLoads loads_view_;  // loads() of the compact state
+  double kinetic_x2() const;  // sum P^2 / M over the bodies, in either form of the state
   double last_pressure_ = 0.0;
   RelaxationReport relax_;
   CompressionPlan compression_;  // sim/compression.cpp; in the checkpoint
@@ -140,6 +143,7 @@ class Simulation {
   KineticCache kinetic_cache_;
   bool relax_pending_ = false;  // the start overlaps: loads are computed after the relaxation
 
+  // The full form: sys_.bodies and the sphere slot arrays (empty in the compact state, which has its own).
   // Sphere ids run in body order (body_first_); the id keys the pair noise and names spheres in messages.
   // The per-sphere arrays below are indexed by slot, kept in cell order (rebuild_neighbours()) so that
   // neighbours are near each other in memory: slot_id_[slot] is the id, slot_of_[id] the slot.
@@ -150,24 +154,12 @@ class Simulation {
   std::vector<double> x_, y_, z_, ox_, oy_, oz_, vx_, vy_, vz_;
   bool point_bodies_ = false;  // every body is a single sphere at its centre (the offsets stay zero)
 
-  // The compact state of a free-sphere scene (every body one sphere at its centre, all with the same q and pi):
-  // x_ y_ z_ are the bodies' R and px_ py_ pz_ their P, by slot; sys_.bodies is empty (but for system()), as
-  // are body_first_, sphere_body_ and slot_of_ (a point body's id is its sphere's id). The integrator reads the
-  // forces from out_ (advance_points). At 10^6 spheres this halves the memory, and no pass reads through a
-  // permutation; the results are the same bits as the full form's.
-  bool compact_ = false;
+  // The compact state of a free-sphere scene (sim/compact_spheres.h), while the bodies are held in it: then
+  // sys_.bodies is empty (but for system()) and so are the full form's arrays above; the integrator reads the
+  // forces from out_ (advance_points).
+  std::optional<CompactSpheres> compact_;
   bool compactable_ = false;          // the scene's bodies allow the compact state
-  bool velocity_is_momentum_ = false; // compact and every template's 1 / M is exactly 1: v = 1 * P, vx_ is px_
-  std::vector<double> px_, py_, pz_;
-  std::vector<int32_t> slot_template_;
-  Quat point_q_, point_pi_;           // every body's q and pi (they never change for a free sphere)
-  std::vector<Vec3> saved_force_;     // compact: forces by body id while out_ does not hold them (see PointBodies)
-  // True from a drift within step() that found every position and momentum finite until the guard before the
-  // next force evaluation reads it (PointBodies::drift_finite); false at any other time.
-  bool drift_finite_ = false;
-  // True from an opening kick within step() that zeroed out_.f as it read it until the force evaluation that
-  // refills it (PointBodies::forces_cleared); false at any other time.
-  bool forces_cleared_ = false;
+  bool velocity_is_momentum_ = false; // compactable and every template's 1 / M is exactly 1 (CompactSpheres)
 
   std::vector<char> used_types_;          // some body has a sphere of this type
   std::vector<long long> template_count_; // bodies per template
