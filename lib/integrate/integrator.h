@@ -54,7 +54,7 @@ double translational_kinetic_x2(const System& s, double kT, ThreadPool* pool = n
 double instantaneous_pressure(const System& s, double virial, double kT, ThreadPool* pool = nullptr);
 
 // Free spheres stored by slot: the compact state of a scene whose every body is one sphere at its centre
-// (sim/simulation.h). Slot j holds a body at (x, y, z)[j] with momentum (px, py, pz)[j] and template templ[j];
+// (sim/compact_spheres.h). Slot j holds a body at (x, y, z)[j] with momentum (px, py, pz)[j] and template templ[j];
 // the force on it is fixed_force[3 j + c] * fixed_to_force, or saved_force[id[j]] while saved_force is not empty
 // (forces carried over by body id: a restart, a relaxation, a thread change). Free spheres never rotate.
 struct PointBodies {
@@ -86,7 +86,8 @@ struct PointBodies {
 // current state on entry and hold those of the new state on return. For FinchamLeapfrog
 // they are recomputed at the start. Returns the pressure p(t) the barostat used last.
 // The per-body updates run on the pool's threads (over fixed body ranges); the sums over bodies are exact, so the
-// result does not depend on the thread count or on the order of the bodies.
+// result does not depend on the thread count or on the order of the bodies. Each scheme's schedule is written once
+// (integrator.cpp), over the passes of either state: the bodies here, the free spheres of advance_points().
 // cache (optional) carries sum P^2 / M from one velocity Verlet step to the next; pass the same one to every
 // step of a run, and only to steps of one run.
 double advance(System& s, const Params& p, BodyLoads& loads, const LoadsFunction& compute_loads,
