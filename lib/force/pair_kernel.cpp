@@ -3,17 +3,11 @@
 #include <cstring>
 #include <type_traits>
 
-#include "platform/cpu_features.h"
+#include "platform/isa_variant.h"
 
 namespace fpk {
 
-PairRangeKernel pair_kernel_generic(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
-#if defined(FPK_KERNEL_X86_V3)
-PairRangeKernel pair_kernel_x86_v3(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
-#endif
-#if defined(FPK_KERNEL_X86_V4)
-PairRangeKernel pair_kernel_x86_v4(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
-#endif
+FPK_DECLARE_PER_ISA(PairKernelPicker, pair_kernels)
 
 namespace {
 
@@ -23,20 +17,18 @@ namespace {
 // then outgrows L1, but the passes stream through it).
 constexpr size_t kPairBatch = 512;
 
-enum class Isa { Generic, X86V3, X86V4 };
-
-// Picked once: pair_kernel_for runs at every step.
-Isa best_isa() {
-  static const Isa isa = [] {
-#if defined(FPK_KERNEL_X86_V4)
-    if (x86_levels().v4) return Isa::X86V4;
-#endif
-#if defined(FPK_KERNEL_X86_V3)
-    if (x86_levels().v3) return Isa::X86V3;
-#endif
-    return Isa::Generic;
+// The widest built level the CPU runs, picked once: pair_kernel_for runs at every step.
+struct Chosen {
+  PairKernelPicker kernels;
+  const char* isa;
+};
+const Chosen& chosen() {
+  static const Chosen c = [] {
+    FPK_IF_BUILT_X86_V4(if (x86_levels().v4) return Chosen{pair_kernels_x86_v4(), "x86-64-v4 (AVX-512)"};)
+    FPK_IF_BUILT_X86_V3(if (x86_levels().v3) return Chosen{pair_kernels_x86_v3(), "x86-64-v3 (AVX2)"};)
+    return Chosen{pair_kernels_baseline(), "baseline"};
   }();
-  return isa;
+  return c;
 }
 
 }  // namespace
@@ -76,44 +68,19 @@ void PairKernelScratch::prepare(PairKernelState& k, int64_t* forces, size_t long
 }
 
 PairRangeKernel pair_kernel_for(int uniform_n, bool noise, bool one_type, bool offsets, bool energy) {
-  switch (best_isa()) {
-#if defined(FPK_KERNEL_X86_V4)
-    case Isa::X86V4:
-      return pair_kernel_x86_v4(uniform_n, noise, one_type, offsets, energy);
-#endif
-#if defined(FPK_KERNEL_X86_V3)
-    case Isa::X86V3:
-      return pair_kernel_x86_v3(uniform_n, noise, one_type, offsets, energy);
-#endif
-    default:
-      return pair_kernel_generic(uniform_n, noise, one_type, offsets, energy);
-  }
+  return chosen().kernels(uniform_n, noise, one_type, offsets, energy);
 }
 
-const char* pair_kernel_isa() {
-  switch (best_isa()) {
-    case Isa::X86V4:
-      return "x86-64-v4 (AVX-512)";
-    case Isa::X86V3:
-      return "x86-64-v3 (AVX2)";
-    default:
-      return "baseline";
-  }
-}
+const char* pair_kernel_isa() { return chosen().isa; }
 
 PairRangeKernel pair_kernel_for_isa(const char* isa, int uniform_n, bool noise, bool one_type, bool offsets,
                                     bool energy) {
   if (!isa) return nullptr;
-  if (std::strcmp(isa, "baseline") == 0) return pair_kernel_generic(uniform_n, noise, one_type, offsets, energy);
-#if defined(FPK_KERNEL_X86_V3)
-  if (std::strcmp(isa, "x86-64-v3") == 0 && x86_levels().v3)
-    return pair_kernel_x86_v3(uniform_n, noise, one_type, offsets, energy);
-#endif
-#if defined(FPK_KERNEL_X86_V4)
-  if (std::strcmp(isa, "x86-64-v4") == 0 && x86_levels().v4)
-    return pair_kernel_x86_v4(uniform_n, noise, one_type, offsets, energy);
-#endif
-  return nullptr;
+  PairKernelPicker kernels = nullptr;
+  if (std::strcmp(isa, "baseline") == 0) kernels = pair_kernels_baseline();
+  FPK_IF_BUILT_X86_V3(if (std::strcmp(isa, "x86-64-v3") == 0 && x86_levels().v3) kernels = pair_kernels_x86_v3();)
+  FPK_IF_BUILT_X86_V4(if (std::strcmp(isa, "x86-64-v4") == 0 && x86_levels().v4) kernels = pair_kernels_x86_v4();)
+  return kernels ? kernels(uniform_n, noise, one_type, offsets, energy) : nullptr;
 }
 
 }  // namespace fpk

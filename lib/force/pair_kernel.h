@@ -79,6 +79,8 @@ class PairKernelScratch {
 };
 
 using PairRangeKernel = void (*)(const PairKernelArgs&, size_t lo, size_t hi, PairKernelState&);
+// The kernels of one instruction set, by the scene's properties (pair_kernel_variant.cpp).
+using PairKernelPicker = PairRangeKernel (*)(int uniform_n, bool noise, bool one_type, bool offsets, bool energy);
 
 // uniform_n: the exponent of every pair, or 0 when they differ; one_type: the scene has one sphere type;
 // offsets: some sphere sits off its body's centre (the virial needs them); energy: sum the potential energy.

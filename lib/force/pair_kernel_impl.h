@@ -1,5 +1,5 @@
-// The inner pair loop, included by pair_kernel_{generic,x86_v3,x86_v4}.cpp, each
-// compiled for its own instruction set. Everything here has internal linkage
+// The inner pair loop, included by pair_kernel_variant.cpp, which is compiled once per
+// instruction set (platform/isa_variant.h). Everything here has internal linkage
 // (the includer wraps it in an anonymous namespace), so no function compiled for
 // a wider ISA can stand in for the baseline one at link time.
 //

@@ -23,14 +23,14 @@
 
 // FPK_BUILT_X86_V3 / FPK_BUILT_X86_V4: the core's per-ISA sources were also compiled for that level.
 #if defined(FPK_BUILT_X86_V4)
-#define FPK_IF_BUILT_X86_V4(x) x
+#define FPK_IF_BUILT_X86_V4(...) __VA_ARGS__
 #else
-#define FPK_IF_BUILT_X86_V4(x)
+#define FPK_IF_BUILT_X86_V4(...)
 #endif
 #if defined(FPK_BUILT_X86_V3)
-#define FPK_IF_BUILT_X86_V3(x) x
+#define FPK_IF_BUILT_X86_V3(...) __VA_ARGS__
 #else
-#define FPK_IF_BUILT_X86_V3(x)
+#define FPK_IF_BUILT_X86_V3(...)
 #endif
 
 // Declares the per-ISA functions `Type name_<level>()` that were built.
