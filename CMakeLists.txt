@@ -51,7 +51,7 @@ target_compile_definitions(fillerpack_core PUBLIC FPK_VERSION_STRING="${PROJECT_
 # no value, only whether exception flags may be raised speculatively, and nothing here reads or traps on them.
 # The same holds for the list build's distance loops (only run_distances vectorised without it, and only on
 # AVX2 and AVX-512).
-set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/integrate/point_kernels.cpp
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/integrate/point_loops.cpp
   ${PROJECT_SOURCE_DIR}/lib/neighbor/distance_loops.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 
 # Kernels per instruction set (lib/platform/isa_variant.h, docs/architecture.md "Instruction sets"): on x86-64
@@ -60,10 +60,10 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/integrate/point_kernels.cp
 # for theirs; the widest the CPU runs is picked at run time. The same bits, wider vectors.
 # FPK_KERNEL_ISA=generic builds the baseline only.
 set(FPK_KERNEL_ISA "auto" CACHE STRING "Kernels: auto (x86-64 levels built and picked at run time) or generic")
-set(FPK_PER_ISA_SOURCES lib/force/pair_kernel_variant.cpp lib/neighbor/distance_loops.cpp)
+set(FPK_PER_ISA_SOURCES lib/force/pair_kernel_variant.cpp lib/neighbor/distance_loops.cpp lib/integrate/point_loops.cpp)
 # Options a per-ISA source needs at one level only (FPK_X86_V<n>_OPTIONS), next to its own COMPILE_OPTIONS:
 # AVX2 has no masked operations, and GCC if-converts the force loop's range tests (vectorises it) only under
-# -fno-trapping-math, which changes no value (see point_kernels.cpp above). AVX-512 masks them anyway.
+# -fno-trapping-math, which changes no value (see point_loops.cpp above). AVX-512 masks them anyway.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/force/pair_kernel_variant.cpp PROPERTIES
   FPK_X86_V3_OPTIONS "-fno-trapping-math")
 set(FPK_ONE_ISA_SOURCES_V3 lib/neighbor/scan_run_x86_v3.cpp)

@@ -24,7 +24,9 @@ struct ExactLimbs {
   bool bad = false;
 };
 
-inline void add_to_limbs(double x, uint64_t& low, uint64_t& mid, uint64_t& high, uint32_t& bad) {
+// Always inlined: the per-ISA free-sphere passes call it (integrate/point_loops.cpp).
+inline __attribute__((always_inline)) void add_to_limbs(double x, uint64_t& low, uint64_t& mid, uint64_t& high,
+                                                        uint32_t& bad) {
   const bool ok = (x >= 0.0) & (x < 0x1p94);
   bad |= static_cast<uint32_t>(!ok);
   const double v = ok ? x : 0.0;  // no conversion of an out-of-range double

@@ -1,5 +1,5 @@
 // The velocity Verlet passes over free spheres (point bodies) in slot arrays, as plain loops over restrict
-// arrays that vectorise (lib/math/target_clones.h). Each lane does the operations of the body loop in
+// arrays that vectorise, built for each instruction set (point_loops.cpp, platform/isa_variant.h). Each lane does the operations of the body loop in
 // integrator.cpp in the same order, so these give the same bits as that loop; tests/integrate check it.
 #pragma once
 
@@ -16,8 +16,12 @@ namespace fpk {
 struct Wrap {
   double box, inside;
   explicit Wrap(double b) : box(b), inside(b * (1.0 - 0x1p-40)) {}
-  bool keeps(double x) const { return x > 0.0 && x < inside; }
-  double operator()(double x) const { return keeps(x) ? x : x - box * std::floor(x / box); }
+  // Always inlined: the per-ISA passes call them, and an out-of-line copy compiled for AVX-512 could stand in
+  // for every other caller's (platform/isa_variant.h).
+  __attribute__((always_inline)) bool keeps(double x) const { return x > 0.0 && x < inside; }
+  __attribute__((always_inline)) double operator()(double x) const {
+    return keeps(x) ? x : x - box * std::floor(x / box);
+  }
 };
 
 // Slot arrays of the spheres [0, n) of a pass; force f[3 j + c] in fixed point (times fixed_to_force).
@@ -37,5 +41,8 @@ bool kick_drift_points(const PointArrays& a, double kick, double grow, double sh
 
 // P += half F; adds P^2 / mass[templ] to sum (see ExactSum).
 void kick_sum_points(const PointArrays& a, double half, const double* mass, ExactSum& sum);
+
+// Whether x[0 .. n) are all finite (the guards' scan where no drift has checked the state).
+bool all_finite(const double* x, size_t n);
 
 }  // namespace fpk

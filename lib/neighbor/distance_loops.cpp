@@ -92,8 +92,9 @@ double max_fraction_displacement2(const double* __restrict x, const double* __re
 }  // namespace
 
 namespace fpk {
+// Qualified: the public dispatchers of distance_kernels.h have the same names.
 DistanceLoops FPK_ISA_NAME(distance_loops)() {
-  return {wrap_fractions, run_distances, list_distances, fraction_displacements2, max_fraction_displacement2,
-          max_of_three};
+  return {::wrap_fractions, ::run_distances, ::list_distances, ::fraction_displacements2,
+          ::max_fraction_displacement2, ::max_of_three};
 }
 }  // namespace fpk

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "math/det_math.h"
-#include "math/target_clones.h"
+#include "integrate/point_kernels.h"
 #include "model/sizes.h"
 #include "sim/compression.h"
 #include "neighbor/distance_kernels.h"
@@ -24,15 +24,6 @@ std::string num(double v) {
 }
 
 std::string at_step(uint64_t step) { return "step " + std::to_string(step) + ": "; }
-
-// Whether x[0 .. n) are all finite: |x| <= DBL_MAX fails for infinities and NaN, and unlike std::isfinite it lets
-// GCC vectorise the loop (the per-step scan where no drift has checked the state; see guard_point_state).
-FPK_CLONES
-bool all_finite(const double* __restrict x, size_t n) {
-  uint32_t bad = 0;
-  for (size_t k = 0; k < n; ++k) bad |= static_cast<uint32_t>(!(std::fabs(x[k]) <= std::numeric_limits<double>::max()));
-  return bad == 0;
-}
 
 bool finite3(double a, double b, double c) { return std::isfinite(a) && std::isfinite(b) && std::isfinite(c); }
 
