@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "math/error.h"
+#include "model/reduced_pressure.h"
 
 namespace fpk {
 
@@ -98,8 +99,9 @@ ThermoRow make_thermo_row(const Observables& o, double kT, double size_volume_me
   r.box = o.box * u.length;
   r.packing_fraction = o.packing_fraction;
   r.pressure = o.pressure * u.pressure;
-  r.beta_p = o.pressure / kT / l3;
-  r.p_star = o.pressure / kT * size_volume_mean;  // dimensionless: the same in every unit system
+  const PressureValues p = convert_pressure(PressureKey::Pressure, o.pressure, size_volume_mean, kT);
+  r.beta_p = p.beta_p / l3;
+  r.p_star = p.p_star;  // dimensionless: the same in every unit system
   r.t_trans = temperature_in(u, o.temperature_trans);
   r.t_rot = temperature_in(u, o.temperature_rot);
   r.eta = o.eta / u.time;

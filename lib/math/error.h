@@ -13,6 +13,13 @@ struct Error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The random start could not place the bodies (model/setup_builder.h rethrows place_randomly's message as this),
+// so that the scene reader can add which of the scene's keys to change. An Error, FPK_ERR_INVALID, to the C
+// ABI, which has no random start today.
+struct RandomStartError : Error {
+  using Error::Error;
+};
+
 // The environment, not the data: a file that cannot be opened, read or written (disk full, permissions), so a
 // caller can retry or report it differently. C ABI: FPK_ERR_IO.
 struct IoError : Error {

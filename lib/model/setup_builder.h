@@ -80,14 +80,9 @@ struct BuiltSetup {
   bool sizes_are_d3 = false;            // s_k = d_k^3 (only free spheres), else the particle volumes
 };
 
-// Thrown when the random start cannot place the bodies (place_randomly's message, unchanged), so that a caller
-// can add which of its own settings to change; every other problem is a plain Error.
-struct RandomStartError : Error {
-  using Error::Error;
-};
-
 // Builds the templates in order (sized by the Barker-Henderson diameter of each type's own exponent at kT), sets
-// their size volumes, places the bodies and converts the pressure. Throws Error on a set-up it cannot build.
+// their size volumes, places the bodies and converts the pressure. Throws Error on a set-up it cannot build,
+// RandomStartError (math/error.h) when the random start cannot place the bodies.
 BuiltSetup build_setup(const SetupDescription& d);
 
 }  // namespace fpk

@@ -557,7 +557,8 @@ Observables Simulation::observables() const {
   o.temperature_trans = nb > 1 ? k_trans2 / (3.0 * nb - 3.0) : nan;
   o.temperature_rot = rot_dof > 0 ? k_rot2 / rot_dof : nan;
   o.pressure = last_pressure_;
-  o.p_star = last_pressure_ / par_.kT * mean_size_volume(sys_.templates, template_count_);
+  o.p_star = convert_pressure(PressureKey::Pressure, last_pressure_, mean_size_volume(sys_.templates, template_count_),
+                              par_.kT).p_star;
   o.kinetic = 0.5 * (k_trans2 + k_rot2);
   o.potential = par_.compute_energy ? loads_.energy : nan;
   o.virial = loads_.virial;

@@ -8,6 +8,7 @@
 #include "analysis/block_average.h"
 #include "analysis/equilibration.h"
 #include "io/binary_file.h"
+#include "model/reduced_pressure.h"
 #include "units_display.h"
 
 namespace cli {
@@ -19,6 +20,10 @@ std::string every(const std::string& path, uint64_t n) {
 }
 
 }  // namespace
+
+double RunSummary::p_star_of(double pressure) const {
+  return fpk::convert_pressure(fpk::PressureKey::Pressure, pressure, size_volume_mean, kT).p_star;
+}
 
 void print_run_header(const std::string& scene_path, const fpk::Scene& sc, const fpk::Simulation& sim,
                       const RunPlan& plan, bool resumed) {
@@ -72,7 +77,8 @@ RunSummary summarise(const fpk::Simulation& sim, const fpk::Scene& sc, const Sum
   r.pressure = kept(pressure);
   r.t_trans = kept(t_trans);
   r.t_rot = kept(t_rot);
-  r.p_star_factor = sc.size_volume_mean / sim.params().kT;
+  r.size_volume_mean = sc.size_volume_mean;
+  r.kT = sim.params().kT;
   // <P2> is on its own schedule: the same cut, by step (the first kept packing-fraction sample's).
   r.cubes = order.cubes();
   if (order.active() && !samples.order_samples().empty()) {
@@ -112,7 +118,7 @@ void print_summary(const fpk::Scene& sc, const fpk::Simulation& sim, const RunPl
   std::printf(", beta p = %.4g +- %.2g %s\n", u.per_volume(pr.mean / p.kT), u.per_volume(pr.error / p.kT),
               u.invL3.c_str());
   std::printf("  p* = beta p <s> = %.4f +- %.4f (dimensionless; s_k = %s, <s> = %.6g %s)\n",
-              pr.mean * r.p_star_factor, pr.error * r.p_star_factor, sc.size_convention.c_str(),
+              r.p_star_of(pr.mean), r.p_star_of(pr.error), sc.size_convention.c_str(),
               u.volume(sc.size_volume_mean), u.L3.c_str());
   std::printf("  temperature: translational %.4f +- %.4f %s, rotational %.4f +- %.4f %s (target %.4f %s)\n",
               u.temperature(tt.mean), u.temperature(tt.error), u.T.c_str(), u.temperature(tr.mean),
@@ -138,7 +144,7 @@ void write_results(const std::string& path, const fpk::Scene& sc, const fpk::Sim
     text += buf;
   };
   row("packing_fraction", r.xi.mean, r.xi.error, "1");
-  row("p_star", r.pressure.mean * r.p_star_factor, r.pressure.error * r.p_star_factor, "1");
+  row("p_star", r.p_star_of(r.pressure.mean), r.p_star_of(r.pressure.error), "1");
   row("p_star_target", p.constant_pressure ? sc.p_star : std::nan(""), 0.0, "1");
   row("beta_p", u.per_volume(r.pressure.mean / p.kT), u.per_volume(r.pressure.error / p.kT), u.invL3);
   row("pressure", u.pressure(r.pressure.mean), u.pressure(r.pressure.error), u.P);

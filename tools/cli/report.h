@@ -24,7 +24,8 @@ struct RunSummary {
   size_t samples = 0, discarded = 0;
   bool cut_at_limit = false;
   fpk::MeanError xi, pressure, t_trans, t_rot;
-  double p_star_factor = 0.0;  // <s> / kT: p* = pressure x this
+  double size_volume_mean = 0.0, kT = 0.0;  // p* of a pressure: p_star_of()
+  double p_star_of(double pressure) const;
   bool has_order = false;      // the scene has cubes and <P2> was sampled
   size_t cubes = 0, order_samples = 0;
   fpk::MeanError p2;
