@@ -65,7 +65,8 @@ fpk_status fpk_sim_from_checkpoint(const char* path, int32_t threads, fpk_sim** 
   FPK_TRY(need_pointer(__func__, path, "path"));
   FPK_TRY(need_pointer(__func__, out, "out"));
   *out = nullptr;
-  if (threads > 1024) return fail(FPK_ERR_INVALID, std::string(__func__) + ": argument 'threads' must be <= 1024, got " + std::to_string(threads));
+  if (threads > fpk::kMaxThreads)  // 0 or less: the checkpoint's own count
+    return fail(FPK_ERR_INVALID, std::string(__func__) + ": argument 'threads' " + fpk::thread_count_problem(threads));
   return guard(__func__, [&] {
     auto h = std::make_unique<fpk_sim>();
     h->sim = fpk::Simulation::load_checkpoint(path, threads > 0 ? threads : 0);

@@ -331,8 +331,8 @@ fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin) {
 fpk_status fpk_sim_set_threads(fpk_sim* sim, int32_t threads) {
   FPK_ENTRY;
   FPK_TRY(need_pointer(__func__, sim, "sim"));
-  if (threads < 1 || threads > 1024)
-    return fail(FPK_ERR_INVALID, std::string(__func__) + ": argument 'threads' must be in 1..1024, got " + std::to_string(threads));
+  if (!fpk::thread_count_problem(threads).empty())
+    return fail(FPK_ERR_INVALID, std::string(__func__) + ": argument 'threads' " + fpk::thread_count_problem(threads));
   return guard(__func__, [&] {
     if (sim->sim) sim->sim->set_threads(threads);
     else sim->setup.params.threads = threads;

@@ -250,7 +250,7 @@ class SceneReader {
     else if (k == "tau_p") p.tau_p = positive(l, Dim::Time);
     else if (k == "skin") p.skin = non_negative(l, Dim::Length);
     else if (k == "seed") p.seed = unsigned64(l, l.value);
-    else if (k == "threads") p.threads = static_cast<int>(integer(l, l.value, 1, 1024));
+    else if (k == "threads") p.threads = static_cast<int>(integer(l, l.value, 1, kMaxThreads));
     else if (k == "steps") sc_.steps = static_cast<uint64_t>(integer(l, l.value, 0, std::numeric_limits<long long>::max()));
     else if (k == "report_every") sc_.report_every = static_cast<uint64_t>(integer(l, l.value, 1, std::numeric_limits<long long>::max()));
     else if (k == "p_star" || k == "beta_p" || k == "pressure") pressure(l);

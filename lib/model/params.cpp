@@ -26,4 +26,9 @@ int exponent_of(const Params& p, int a, int b) {
   return p.n;
 }
 
+std::string thread_count_problem(long long threads) {
+  if (threads >= 1 && threads <= kMaxThreads) return "";
+  return "must be in 1.." + std::to_string(kMaxThreads) + ", got " + std::to_string(threads);
+}
+
 }  // namespace fpk

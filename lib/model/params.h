@@ -31,6 +31,12 @@ struct ExponentOverride {
   int type_a = 0, type_b = 0, n = 12;
 };
 
+// The thread counts a run accepts: more than this is a typo, not a machine.
+constexpr int kMaxThreads = 1024;
+// Empty if 1 <= threads <= kMaxThreads, else what is wrong ("must be in 1..1024, got 0"), for the caller to
+// prefix with what it was reading.
+std::string thread_count_problem(long long threads);
+
 struct Params {
   int n = 12;             // repulsion exponent, integer 6..400
   std::vector<ExponentOverride> n_overrides;

@@ -91,7 +91,7 @@ void Simulation::validate() const {
   require(std::isfinite(p.kappa) && p.kappa >= 0.0, "parameter kappa: must be finite and >= 0");
   require(std::isfinite(p.dt) && p.dt > 0.0, "parameter dt: must be finite and > 0");
   require(std::isfinite(p.skin) && p.skin >= 0.0, "parameter skin: must be finite and >= 0");
-  require(p.threads >= 1 && p.threads <= 1024, "parameter threads: must be in 1..1024, got " + std::to_string(p.threads));
+  require(thread_count_problem(p.threads).empty(), "parameter threads: " + thread_count_problem(p.threads));
   require(std::isfinite(p.r_cut) && p.r_cut >= 0.0, "parameter r_cut: must be finite and >= 0 (0 = automatic)");
   require(p.compression == CompressionMode::Off || p.compression == CompressionMode::Auto ||
               p.compression == CompressionMode::Ramp, "parameter compression: unknown mode");
@@ -184,12 +184,13 @@ void Simulation::configure_machinery() {
       c.inv_r_cut = 1.0 / c.r_cut;
       cut[a * nt + b] = c.r_cut;
     }
-  forces_.configure(coeff, nt, par_.kappa, par_.kT, par_.dt, scale_, par_.compute_energy, par_.threads);
   list_.configure(cut, nt, par_.skin);
   require(sys_.box > 2.0 * list_.max_cut(),
           "system: box side " + std::to_string(sys_.box) + " must exceed twice the largest cutoff " +
               std::to_string(list_.max_cut()) + " (minimum image)");
   pool_ = std::make_unique<ThreadPool>(par_.threads);
+  // The pair loop's shares are the pool's threads: one count, read once.
+  forces_.configure(coeff, nt, par_.kappa, par_.kT, par_.dt, scale_, par_.compute_energy, pool_->size());
 }
 
 namespace {
@@ -233,7 +234,7 @@ void Simulation::configure_slots(bool allow_compact) {
 }
 
 void Simulation::set_threads(int threads) {
-  require(threads >= 1 && threads <= 1024, "threads: must be in 1..1024, got " + std::to_string(threads));
+  require(thread_count_problem(threads).empty(), "threads: " + thread_count_problem(threads));
   par_.threads = threads;
   // The compact state's forces are by slot, and the rebuild below moves the slots: carry them by id.
   if (compact_) compact_->carry_forces_by_id(out_.f, scale_.fixed_to_force);

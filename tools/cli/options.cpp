@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "model/params.h"
+
 namespace cli {
 
 namespace {
@@ -50,7 +52,8 @@ uint64_t interval(Args& a) {
   return parse_number(a.name(), a.value("a step interval"), 1, kMaxSteps, "a step interval >= 1");
 }
 int threads(Args& a) {
-  return static_cast<int>(parse_number(a.name(), a.value("a thread count"), 1, 1024, "a thread count in 1..1024"));
+  static const std::string what = "a thread count in 1.." + std::to_string(fpk::kMaxThreads);
+  return static_cast<int>(parse_number(a.name(), a.value("a thread count"), 1, fpk::kMaxThreads, what.c_str()));
 }
 void take_scene(std::string& scene, const std::string& arg) {
   if (!scene.empty()) throw UsageError("more than one scene given ('" + scene + "' and '" + arg + "')");
