@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "math/det_math.h"
+#include "force/pair_law.h"
 #include "integrate/point_kernels.h"
 #include "model/sizes.h"
 #include "sim/compression.h"
@@ -57,10 +57,10 @@ void fill_closest(ContactScan& out, int a, int c, double r2, uint32_t i, uint32_
   cl.i = i;
   cl.j = j;
   const double inv_r = 1.0 / cl.r;
-  const double sr_n = pow_int(pc.sigma * inv_r, pc.n);
-  const double eps = pc.epsilon * epsilon_scale;
-  cl.force = pc.n * eps * sr_n * inv_r;            // n eps sigma^n / r^(n+1)
-  const double k = (pc.n + 1) * cl.force * inv_r;  // n (n+1) eps sigma^n / r^(n+2)
+  PairCoeff scaled = pc;  // the relaxation's softened epsilon, if any
+  scaled.epsilon = pc.epsilon * epsilon_scale;
+  cl.force = pair_terms(scaled, cl.r, inv_r, 0.0, 0.0, 0.0, 0.0).conservative;  // n eps sigma^n / r^(n+1)
+  const double k = (pc.n + 1) * cl.force * inv_r;                                // n (n+1) eps sigma^n / r^(n+2)
   const double ma = types[a].mass, mc = types[c].mass;
   cl.omega = std::sqrt(k * (ma + mc) / (ma * mc));
   const int idx = a * nt + c;
