@@ -10,21 +10,12 @@
 #include "math/error.h"
 #include "sim/compression.h"
 #include "sim/simulation.h"
+#include "support/test_scenes.h"
 
 namespace fpk {
 namespace {
 
-// 27 of the paper's cubes on the 2l superlattice (start p* about 0.1) at p* = 20: the hard case.
-const char* kLattice = R"(
-n = 12
-sphere_type = s 1 1 1
-body = cube 3 hollow s 27
-orientations = random
-ensemble = npt
-p_star = 20
-tau_p = 5
-seed = 712
-)";
+const char* const kLattice = test::kCubesLatticeToPStar20;
 
 Params npt(double pressure) {
   Params p;

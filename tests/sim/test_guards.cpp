@@ -8,6 +8,7 @@
 #include "io/scene_file.h"
 #include "sim/guards.h"
 #include "sim/simulation.h"
+#include "support/test_scenes.h"
 
 namespace fpk {
 namespace {
@@ -156,16 +157,7 @@ TEST(Guards, TemperatureAndTimeStepLimits) {
 // step 1000 (docs/hard-cases.md): the temperature guard stops them and names the ramp as a remedy; with the
 // default protocol the same scene passes the guards.
 TEST(Guards, LatticeCompressionWithoutTheRampIsStopped) {
-  const std::string scene = R"(
-n = 12
-sphere_type = s 1 1 1
-body = cube 3 hollow s 27
-orientations = random
-ensemble = npt
-p_star = 20
-tau_p = 5
-seed = 712
-)";
+  const std::string scene = test::kCubesLatticeToPStar20;
   Scene off = parse_scene(scene + "compression = off\n", "off");
   Simulation a(off.system, off.params);
   try {

@@ -1,4 +1,4 @@
-// Scenes shared by the determinism and golden tests and the golden tool.
+// Scenes shared between tests (the determinism and golden tests, the golden tool, the compression and guard tests).
 #pragma once
 
 #include <memory>
@@ -63,6 +63,19 @@ ensemble = npt
 p_star = 1
 tau_p = 2
 seed = 14
+)";
+
+// 27 of the paper's cubes on the 2l superlattice (start p* about 0.1) at p* = 20: the hard case of the
+// compression protocol and the guards (no compression key: each test adds the one it needs).
+inline const char* kCubesLatticeToPStar20 = R"(
+n = 12
+sphere_type = s 1 1 1
+body = cube 3 hollow s 27
+orientations = random
+ensemble = npt
+p_star = 20
+tau_p = 5
+seed = 712
 )";
 
 inline std::unique_ptr<Simulation> make_sim(const char* scene_text, const std::string& name, int threads = 1,
