@@ -32,19 +32,9 @@ fpk_status observe(const char* fn, const fpk_sim* sim, double* out, const char* 
   });
 }
 
-}  // namespace
-
-extern "C" {
-
-fpk_status fpk_sim_run(fpk_sim* sim, int64_t steps) {
-  FPK_ENTRY;
-  return fpk_sim_run_with_progress(sim, steps, 1, nullptr, nullptr, nullptr);
-}
-
-fpk_status fpk_sim_run_with_progress(fpk_sim* sim, int64_t steps, int64_t every, fpk_progress_fn progress, void* user,
-                                     int64_t* done) {
-  FPK_ENTRY;
-  const char* fn = __func__;
+// Both run calls: errors name the function the caller called (fn).
+fpk_status run_steps(const char* fn, fpk_sim* sim, int64_t steps, int64_t every, fpk_progress_fn progress, void* user,
+                     int64_t* done) {
   FPK_TRY(need_pointer(fn, sim, "sim"));
   if (done) *done = 0;
   if (steps < 0) return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'steps' must be >= 0, got " + std::to_string(steps));
@@ -64,6 +54,21 @@ fpk_status fpk_sim_run_with_progress(fpk_sim* sim, int64_t steps, int64_t every,
                                      " of " + std::to_string(steps) + " steps; the state is consistent");
     return FPK_OK;
   });
+}
+
+}  // namespace
+
+extern "C" {
+
+fpk_status fpk_sim_run(fpk_sim* sim, int64_t steps) {
+  FPK_ENTRY;
+  return run_steps(__func__, sim, steps, 1, nullptr, nullptr, nullptr);
+}
+
+fpk_status fpk_sim_run_with_progress(fpk_sim* sim, int64_t steps, int64_t every, fpk_progress_fn progress, void* user,
+                                     int64_t* done) {
+  FPK_ENTRY;
+  return run_steps(__func__, sim, steps, every, progress, user, done);
 }
 
 fpk_status fpk_sim_counts(const fpk_sim* sim, int64_t* bodies, int64_t* spheres) {

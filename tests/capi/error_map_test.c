@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
    * fixed-point range within a few steps. */
   s = spheres(1.0, 0.5);
   expect(fpk_sim_run(s, 50), FPK_ERR_NUMERIC, "fixed-point overflow", "OverflowError");
+  CHECK(strncmp(fpk_last_error(), "fpk_sim_run: ", 13) == 0); /* the function called, not the one it calls */
   CHECK(fpk_sim_step(s, &step) == FPK_OK && step >= 0 && step < 50);
   fpk_sim_destroy(s);
 
