@@ -1,9 +1,9 @@
 // Kernels built once per instruction set, picked once per process: the one way fillerpack uses SIMD beyond
 // the baseline (docs/architecture.md, "Instruction sets").
 //
-// A per-ISA source (FPK_PER_ISA_SOURCES in lib/CMakeLists.txt) is compiled for the baseline and, on x86-64, again for each
-// level the compiler knows, with -march=x86-64-v3 or -v4 and FPK_ISA_X86_V3 or FPK_ISA_X86_V4 defined. It
-// exports one function per compilation, named by FPK_ISA_NAME (name_baseline, name_x86_v3, name_x86_v4),
+// A per-ISA source (FPK_PER_ISA_SOURCES in lib/CMakeLists.txt) is compiled for the baseline and, on x86-64,
+// again for each level the compiler knows, with -march=x86-64-v3 or -v4 and FPK_ISA_X86_V3 or FPK_ISA_X86_V4
+// defined. It exports one function per compilation, named by FPK_ISA_NAME (name_baseline, name_x86_v3, name_x86_v4),
 // which returns the kernels of that compilation; everything else in it has internal linkage and it calls no
 // inline function of external linkage (a copy compiled for a wider level could stand in for the baseline's
 // at link time: CTest isa_variants_share_no_symbols checks the objects). Its caller takes the widest built
