@@ -18,14 +18,12 @@ CompactSpheres::CompactSpheres(System& s, std::vector<Vec3> forces_by_id, bool v
     : velocity_is_momentum_(velocity_is_momentum), saved_force_(std::move(forces_by_id)) {
   const size_t n = s.bodies.size();
   id_.resize(n);
-  body_.resize(n);
   type_.resize(n);
   templ_.resize(n);
   for (std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_}) v->resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Body& b = s.bodies[i];
     id_[i] = static_cast<uint32_t>(i);
-    body_[i] = static_cast<int32_t>(i);  // below 2^31 (Simulation validates the sphere count)
     type_[i] = s.templates[b.templ].sphere_types[0];
     templ_[i] = b.templ;
     x_[i] = b.R.x; y_[i] = b.R.y; z_[i] = b.R.z;
@@ -42,7 +40,7 @@ size_t CompactSpheres::bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   size_t total = bytes(saved_force_) + bytes(id_);
   for (const std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_, &vx_, &vy_, &vz_}) total += bytes(*v);
-  for (const std::vector<int32_t>* v : {&type_, &templ_, &body_}) total += bytes(*v);
+  for (const std::vector<int32_t>* v : {&type_, &templ_}) total += bytes(*v);
   return total;
 }
 
@@ -87,7 +85,11 @@ double CompactSpheres::kinetic_x2(const System& s, double kT, ThreadPool* pool) 
 }
 
 SphereCoords CompactSpheres::coords() const {
-  return {x_.data(), y_.data(), z_.data(), body_.data(), type_.data(), count(), id_.data()};
+  // A free sphere is its own body and its id is the body's, so the ids serve as the body numbers: the same
+  // array read as the signed type SphereCoords::body is (an access the aliasing rules allow; the ids are below
+  // 2^31, Simulation validates the sphere count). A copy would cost 4 B per sphere and a permutation per rebuild.
+  return {x_.data(), y_.data(), z_.data(), reinterpret_cast<const int32_t*>(id_.data()), type_.data(), count(),
+          id_.data()};
 }
 
 SlotVelocities CompactSpheres::velocities() const {
@@ -110,7 +112,7 @@ void CompactSpheres::reorder(const std::vector<uint32_t>& order, ThreadPool* poo
   for (std::vector<double>* v : {&x_, &y_, &z_, &px_, &py_, &pz_, &vx_, &vy_, &vz_})
     if (!v->empty()) reorder_slots(*v, order, tmp, pool);
   std::vector<int32_t> itmp;
-  for (std::vector<int32_t>* v : {&type_, &templ_, &body_}) reorder_slots(*v, order, itmp, pool);
+  for (std::vector<int32_t>* v : {&type_, &templ_}) reorder_slots(*v, order, itmp, pool);
   std::vector<uint32_t> utmp;
   reorder_slots(id_, order, utmp, pool);
 }

@@ -75,10 +75,7 @@ class CompactSpheres {
   std::vector<double> x_, y_, z_, px_, py_, pz_;
   std::vector<double> vx_, vy_, vz_;  // empty when v is P
   std::vector<int32_t> type_, templ_;
-  std::vector<uint32_t> id_;
-  // The body number of each slot for the pair loop (same-body pairs are skipped): the id, stored once as the
-  // signed index SphereCoords::body is.
-  std::vector<int32_t> body_;
+  std::vector<uint32_t> id_;  // also each slot's body number (coords())
   Quat q_, pi_;
   bool velocity_is_momentum_;
   std::vector<Vec3> saved_force_;  // forces by id while the pair loop's do not hold them (PointBodies)

@@ -143,9 +143,8 @@ TEST(CompactState, SystemIsBuiltOnDemandAndDroppedByTheNextStep) {
   Simulation sim(sc.system, sc.params);
   EXPECT_EQ(sim.body_count(), n);
   EXPECT_EQ(sim.sphere_count(), n);
-  // x y z, P, force (the mass is 1: v is P), type, template, id, body number (the id as the pair loop's signed
-  // index); about half of the full form's
-  EXPECT_EQ(sim.state_bytes(), n * (6 * sizeof(double) + 3 * sizeof(int64_t) + 4 * sizeof(int32_t)));
+  // x y z, P, force (the mass is 1: v is P), type, template, id; about half of the full form's
+  EXPECT_EQ(sim.state_bytes(), n * (6 * sizeof(double) + 3 * sizeof(int64_t) + 3 * sizeof(int32_t)));
   const System& s = sim.system();
   ASSERT_EQ(s.bodies.size(), n);
   const Vec3 r0 = s.bodies[7].R;
