@@ -6,7 +6,7 @@ add_library(fillerpack_core STATIC
   parallel/memory_policy.cpp parallel/thread_pool.cpp
   model/body_template.cpp model/cluster_file.cpp model/convex_hull.cpp model/initial_config.cpp model/params.cpp
   model/random_start.cpp model/recommended_dt.cpp model/reduced_pressure.cpp model/setup_builder.cpp
-  model/shapes.cpp model/size_classes.cpp model/size_distribution.cpp model/sizes.cpp model/union_volume.cpp
+  model/components.cpp model/shapes.cpp model/size_classes.cpp model/size_distribution.cpp model/sizes.cpp model/union_volume.cpp
   neighbor/distance_kernels.cpp neighbor/distance_loops.cpp neighbor/scan_run_x86_v3.cpp
   neighbor/scan_run_x86_v4.cpp neighbor/verlet_list.cpp
   force/pair_forces.cpp force/pair_kernel.cpp force/pair_kernel_variant.cpp

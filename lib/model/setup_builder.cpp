@@ -131,10 +131,51 @@ void place_bodies(const SetupDescription& d, double largest_size, BuiltSetup& ou
   }
 }
 
+// The blend's sample must fit its box: at constant pressure the box shrinks towards its solids' volume, and below
+// twice the largest cutoff the minimum image breaks. The solids at packing fraction 1 are a bound no run passes.
+void check_blend_box(const SetupDescription& d, BuiltSetup& out) {
+  const System& sys = out.system;
+  std::vector<char> used(sys.types.size(), 0);
+  for (const Body& b : sys.bodies)
+    for (int t : sys.templates[b.templ].sphere_types) used[t] = 1;
+  double d_max = 0.0;
+  for (size_t t = 0; t < sys.types.size(); ++t)
+    if (used[t]) d_max = std::max(d_max, type_diameter(d, static_cast<int>(t)));
+  const Params& p = d.params;
+  out.blend_largest_cutoff = p.cutoff_mode == CutoffMode::Global && p.r_cut > 0.0 ? p.r_cut : 2.0 * d_max;
+  out.blend_solid_side = det_root(bodies_volume(d.start.counts, sys.templates), 3);
+  if (!d.pressure || out.blend_solid_side > 2.0 * out.blend_largest_cutoff) return;
+  const double ratio = 2.0 * out.blend_largest_cutoff / out.blend_solid_side;
+  const double need = static_cast<double>(d.blend.bodies) * ratio * ratio * ratio * 0.64;
+  throw Error("the blend's " + std::to_string(d.blend.bodies) + " bodies cannot hold its coarsest particles: even "
+              "packed solid they fill a box of side " + std::to_string(out.blend_solid_side) +
+              ", and the box must stay above twice the largest cutoff, " + std::to_string(2.0 * out.blend_largest_cutoff) +
+              "; give at least " + std::to_string(static_cast<long long>(std::ceil(need))) +
+              " bodies (the box at packing fraction 0.64), or a narrower distribution");
+}
+
+SetupDescription with_blend_expanded(const SetupDescription& d, std::vector<ComponentPlan>& plans) {
+  SetupDescription e = d;
+  auto particle_volume = [&](const std::vector<SphereType>& types, const TemplateSpec& s) {
+    SetupDescription probe;
+    probe.types = types;
+    probe.params = d.params;
+    probe.volume = d.volume;
+    return make_template(probe, s).templ.particle_volume;
+  };
+  plans = add_components(d.blend, e.types, e.templates, e.start.counts, e.params, particle_volume);
+  e.blend = BlendSpec{};
+  e.blend.bodies = d.blend.bodies;
+  return e;
+}
+
 }  // namespace
 
-BuiltSetup build_setup(const SetupDescription& d) {
+BuiltSetup build_setup(const SetupDescription& given) {
   BuiltSetup out;
+  SetupDescription expanded;
+  if (!given.blend.components.empty()) expanded = with_blend_expanded(given, out.components);
+  const SetupDescription& d = given.blend.components.empty() ? given : expanded;
   out.system.types = d.types;
   out.params = d.params;
   std::vector<double> diameters;
@@ -148,6 +189,7 @@ BuiltSetup build_setup(const SetupDescription& d) {
   assign_size_volumes(out.system.templates, diameters);
   out.sizes_are_d3 = only_free_spheres(out.system.templates);
   place_bodies(d, largest_size, out);
+  if (!given.blend.components.empty()) check_blend_box(d, out);
   out.size_volume_mean = mean_size_volume(out.system);
   out.params.constant_pressure = d.pressure.has_value();
   if (d.pressure) {

@@ -13,27 +13,11 @@
 #include "math/error.h"
 #include "model/params.h"
 #include "model/reduced_pressure.h"
-#include "model/shapes.h"
+#include "model/components.h"
 #include "model/system.h"
+#include "model/template_spec.h"
 
 namespace fpk {
-
-// One body template as asked for, before its sphere sizes are known.
-struct TemplateSpec {
-  enum class Kind { Sphere, Cube, Shape, Cluster } kind = Kind::Sphere;
-  int type = 0;               // Sphere, Cube, Shape: the sphere type
-  int k = 3;                  // Cube: spheres per edge; Shape: its k (rings for platelet_hex)
-  bool hollow = true;         // Cube
-  Shape shape = Shape::Rod;   // Shape
-  double spacing = 0.0;       // Cube, Shape: a between neighbouring sites; 0 = the type's contact length
-  std::string name;           // Cluster
-  std::vector<int> sphere_types;  // Cluster
-  std::vector<Vec3> positions;    // Cluster, any frame
-  // Cluster: the particle volume as given (0 = unknown: p* and packing fractions then read NaN), or, when not
-  // given, computed from the spheres by the volume convention.
-  bool particle_volume_given = false;
-  double particle_volume = 0.0;
-};
 
 // Where the bodies start.
 struct StartSpec {
@@ -68,6 +52,9 @@ struct SetupDescription {
   Params params;
   std::optional<GivenPressure> pressure;  // none: constant volume
   StartSpec start;
+  // Components with size distributions (model/components.h): their types, templates and counts follow the
+  // ones above (start.counts gives only the templates above).
+  BlendSpec blend;
 };
 
 struct BuiltSetup {
@@ -78,11 +65,18 @@ struct BuiltSetup {
   double lattice_spacing = 0.0;         // the lattice start's spacing; 0 for the other starts
   double start_packing_fraction = 0.0;  // of the lattice or random start; 0 for given bodies
   bool sizes_are_d3 = false;            // s_k = d_k^3 (only free spheres), else the particle volumes
+  std::vector<ComponentPlan> components;  // what the blend's components became (empty without a blend)
+  // A blend at constant pressure: the box side that its solids would fill at packing fraction 1, which the
+  // largest pair's cutoff must stay below half of (minimum image); 0 otherwise.
+  double blend_solid_side = 0.0;
+  double blend_largest_cutoff = 0.0;
 };
 
-// Builds the templates in order (sized by the Barker-Henderson diameter of each type's own exponent at kT), sets
-// their size volumes, places the bodies and converts the pressure. Throws Error on a set-up it cannot build,
-// RandomStartError (math/error.h) when the random start cannot place the bodies.
+// Expands the blend (if any) into types, templates and counts, builds the templates in order (sized by the
+// Barker-Henderson diameter of each type's own exponent at kT), sets their size volumes, places the bodies and
+// converts the pressure. Throws Error on a set-up it cannot build (a blend at constant pressure whose solids
+// could not keep its box above twice the largest cutoff included), RandomStartError (math/error.h) when the
+// random start cannot place the bodies.
 BuiltSetup build_setup(const SetupDescription& d);
 
 }  // namespace fpk
