@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(fillerpack VERSION 0.2.0 LANGUAGES C CXX)
+project(fillerpack VERSION 0.3.0 LANGUAGES C CXX)
 
 # The C header carries the version and ABI macros; they must agree with the project version.
 file(STRINGS ${PROJECT_SOURCE_DIR}/capi/fillerpack.h FPK_HEADER_MACROS REGEX "^#define FPK_(VERSION_[A-Z]+|ABI_VERSION) ")

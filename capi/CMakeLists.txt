@@ -1,5 +1,5 @@
 # The C ABI (capi/fillerpack.h): only fpk_ symbols are exported from the shared library.
-set(FPK_CAPI_SOURCES handle.cpp lifecycle.cpp setup.cpp state.cpp)
+set(FPK_CAPI_SOURCES blend.cpp handle.cpp lifecycle.cpp setup.cpp state.cpp)
 add_library(fillerpack SHARED ${FPK_CAPI_SOURCES})
 target_link_libraries(fillerpack PRIVATE fillerpack_core)
 target_include_directories(fillerpack PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)

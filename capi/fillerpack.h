@@ -30,7 +30,7 @@ extern "C" {
 #endif
 
 #define FPK_VERSION_MAJOR 0
-#define FPK_VERSION_MINOR 2
+#define FPK_VERSION_MINOR 3
 #define FPK_VERSION_PATCH 0
 /* Bumped whenever a declaration here changes incompatibly. */
 #define FPK_ABI_VERSION 1
@@ -59,6 +59,15 @@ typedef enum fpk_status {
 #define FPK_COMPRESSION_OFF 0  /* the barostat targets p_eq from step 1 */
 #define FPK_COMPRESSION_AUTO 1 /* ramp the target when the start pressure is below p_eq / 10 (default) */
 #define FPK_COMPRESSION_RAMP 2 /* ramp the target whenever the start pressure is below p_eq */
+
+/* Size-distribution forms for fpk_sim_add_component (docs/scene-format.md, "Blends"); sizes are
+ * equivalent-volume sphere diameters in the internal length unit. psd[] holds, by form: */
+#define FPK_PSD_LOG_NORMAL 0     /* median, geometric standard deviation (> 1) */
+#define FPK_PSD_ROSIN_RAMMLER 1  /* characteristic size d' (63.2 % finer), spread n (0.2..50) */
+#define FPK_PSD_POWER_LAW 2      /* d_min, d_max, exponent q (modified Andreasen / Gates-Gaudin-Schuhmann) */
+#define FPK_PSD_QUANTILES_LOG_NORMAL 3    /* d10, d50, d90: a log-normal fitted to them */
+#define FPK_PSD_QUANTILES_ROSIN_RAMMLER 4 /* d10, d50, d90: a Rosin-Rammler fitted to them */
+#define FPK_PSD_TABLE 5  /* n + 1 increasing bin edges, then n bin percents summing to 100 +- 0.5 (psd_len 2n + 1) */
 
 typedef struct fpk_sim fpk_sim; /* opaque */
 
@@ -106,6 +115,32 @@ FPK_API fpk_status fpk_sim_add_bodies(fpk_sim* sim, int32_t templ, int64_t count
  * the box. Use either this or fpk_sim_add_bodies (mixing them is FPK_ERR_STATE); a second call replaces the first. */
 FPK_API fpk_status fpk_sim_place_on_lattice(fpk_sim* sim, const int64_t* counts, int64_t n_templates,
                                             double spacing, int32_t random_orientations);
+/* ---- blends of fillers with size distributions (setup; docs/scene-format.md, "Blends") ---- */
+/* A component of the blend: the particle of template templ (defined above, at its sphere types' own size) with a
+ * size distribution (psd_form, psd[0 .. psd_len)), its amount a volume fraction of the solids (mass_fraction 0)
+ * or a mass fraction with the component's density (volume_fraction 0). Its index goes to *component. Template
+ * templ itself gets no bodies: the blend's size classes get scaled copies of it. */
+FPK_API fpk_status fpk_sim_add_component(fpk_sim* sim, const char* name, int32_t templ, int32_t psd_form,
+                                         const double* psd, int64_t psd_len, double volume_fraction,
+                                         double mass_fraction, double density, int32_t* component);
+/* Samples the components into `bodies` bodies at start, in `classes` size classes per component (0 = auto),
+ * leaving out the volume shares fine_tail and coarse_tail (0..0.2; the scene defaults are 0.005), raising the fine
+ * cut when the bodies cannot hold the coarsest class unless keep_fine_tail; places them randomly at packing
+ * fraction start_packing_fraction (0 = 0.1). A blend is its own start: fpk_sim_place_on_lattice and
+ * fpk_sim_add_bodies are then FPK_ERR_STATE. Per-pair cutoffs are the caller's choice (fpk_sim_set_cutoff). */
+FPK_API fpk_status fpk_sim_set_blend(fpk_sim* sim, int64_t bodies, int32_t classes, double fine_tail,
+                                     double coarse_tail, int32_t keep_fine_tail, double start_packing_fraction);
+/* After start: component's sample. *classes: its number of size classes (finest first). */
+FPK_API fpk_status fpk_sim_component_class_count(const fpk_sim* sim, int32_t component, int64_t* classes);
+/* Class cls of a component: its bodies' size, their number, the volume share of the distribution asked for it,
+ * the share the sample gives it, and the template its bodies use (-1 for a class that rounded to no body). */
+FPK_API fpk_status fpk_sim_component_class(const fpk_sim* sim, int32_t component, int64_t cls, double* diameter,
+                                           int64_t* bodies, double* share_asked, double* share_given, int32_t* templ);
+/* The volume shares of a component's distribution left out below and above its classes, the sample's
+ * Kolmogorov-Smirnov distance to the distribution's volume CDF, and the component's volume share of the sample. */
+FPK_API fpk_status fpk_sim_component_sample(const fpk_sim* sim, int32_t component, double* fine_tail,
+                                            double* coarse_tail, double* ks_distance, double* volume_share);
+
 FPK_API fpk_status fpk_sim_set_box(fpk_sim* sim, double side);
 FPK_API fpk_status fpk_sim_set_exponent(fpk_sim* sim, int32_t n);        /* 6..400, default 12 */
 FPK_API fpk_status fpk_sim_set_temperature(fpk_sim* sim, double kT);     /* k_B T_eq, default 1 */

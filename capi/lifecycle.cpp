@@ -10,6 +10,14 @@ namespace {
 // The start build_setup reads, from fpk_sim_place_on_lattice or fpk_sim_add_bodies and fpk_sim_set_box.
 fpk::StartSpec start_of(const fpk_sim& h) {
   fpk::StartSpec start;
+  if (h.blend) {
+    if (h.setup.blend.components.empty()) throw fpk::Error("fpk_sim_set_blend was called, but no component was added (fpk_sim_add_component)");
+    start.kind = fpk::StartSpec::Kind::Random;
+    start.counts.assign(h.setup.templates.size(), 0);  // the components' own templates are only their shapes
+    start.packing_fraction = h.blend_start_packing_fraction;
+    return start;
+  }
+  if (!h.setup.blend.components.empty()) throw fpk::Error("components were added but no blend sampled: call fpk_sim_set_blend");
   if (h.lattice) {
     if (h.lattice->counts.size() != h.setup.templates.size())
       throw fpk::Error("fpk_sim_place_on_lattice was given " + std::to_string(h.lattice->counts.size()) +
@@ -54,6 +62,7 @@ fpk_status fpk_sim_from_scene(const char* path, fpk_sim** out) {
   return guard(__func__, [&] {
     fpk::Scene sc = fpk::load_scene_file(path);
     auto h = std::make_unique<fpk_sim>();
+    h->components = std::move(sc.components);
     h->sim = std::make_unique<fpk::Simulation>(std::move(sc.system), std::move(sc.params));
     *out = h.release();
     return FPK_OK;
@@ -88,6 +97,7 @@ fpk_status fpk_sim_start(fpk_sim* sim) {
     fpk::BuiltSetup built = fpk::build_setup(description);
     if (description.pressure && description.pressure->key == fpk::PressureKey::PStar && !(built.size_volume_mean > 0))
       throw fpk::Error("p* needs the size volume of every template: give clusters a particle volume, or use fpk_sim_set_beta_pressure");
+    sim->components = std::move(built.components);
     sim->sim = std::make_unique<fpk::Simulation>(std::move(built.system), std::move(built.params));
     return FPK_OK;
   });

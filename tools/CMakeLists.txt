@@ -4,6 +4,7 @@ add_executable(fillerpack_cli
   cli/options.cpp
   cli/run_plan.cpp
   cli/cmd_run.cpp
+  cli/blend_plan.cpp
   cli/cmd_check.cpp
   cli/cmd_validate.cpp
   cli/cmd_analyze.cpp

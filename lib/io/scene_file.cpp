@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <locale>
@@ -38,6 +39,29 @@ struct BodySpec {
   std::string file;       // cluster: the file as resolved
 };
 
+// A size distribution as the file gives it, in the file's length unit until converted.
+struct PsdSpec {
+  int line = 0;
+  std::string name, form;     // form: lognormal, rosin_rammler, power_law, quantiles, table
+  std::vector<double> sizes;  // lengths: median | d' | d_min d_max | d10 d50 d90 | (table: edges)
+  double shape = 0.0;         // gsd | spread | exponent
+  SizeDistribution::Form fit = SizeDistribution::Form::LogNormal;  // quantiles: the form fitted
+  std::vector<double> percent;  // table: per bin
+  bool used = false;
+};
+
+struct ComponentLine {
+  int line = 0;
+  std::string name, psd;
+  TemplateSpec templ;  // as BodySpec::templ
+  double volume = 0.0, mass = 0.0, density = 0.0;
+};
+
+const char* const kComponentForms =
+    "expected 'NAME SHAPE psd=PSD [volume=F | mass=F density=RHO]' with SHAPE one of 'sphere TYPE', 'cube K "
+    "hollow|filled TYPE [A]', 'rod|tetrahedron|octahedron K TYPE [A]', 'platelet square|hex K TYPE [A]', "
+    "'cluster FILE'";
+
 const char* const kBodyForms =
     "expected 'sphere TYPE COUNT' or 'cube K hollow|filled TYPE COUNT [A]', 'rod|tetrahedron|octahedron K TYPE "
     "COUNT [A]', 'platelet square K TYPE COUNT [A]', 'platelet hex RINGS TYPE COUNT [A]' or 'cluster FILE COUNT' "
@@ -49,11 +73,15 @@ const std::set<std::string>& known_keys() {
       "units", "sphere_type", "body", "n", "n_pair", "kT", "temperature", "kappa", "dt", "ensemble",
       "p_star", "beta_p", "pressure", "tau_p", "cutoff", "skin", "integrator", "threads", "seed",
       "lattice_spacing", "box", "orientations", "steps", "report_every", "volume",
-      "start", "start_packing_fraction", "start_attempts", "bodies", "compression"};
+      "start", "start_packing_fraction", "start_attempts", "bodies", "compression", "psd", "psd_bin", "component",
+      "size_classes", "size_tails", "fine_tail"};
   return keys;
 }
 
-bool repeatable(const std::string& key) { return key == "sphere_type" || key == "body" || key == "n_pair"; }
+bool repeatable(const std::string& key) {
+  return key == "sphere_type" || key == "body" || key == "n_pair" || key == "psd" || key == "psd_bin" ||
+         key == "component";
+}
 
 // Levenshtein distance, for "did you mean" hints on misspelt keys.
 size_t edit_distance(const std::string& a, const std::string& b) {
@@ -238,6 +266,10 @@ class SceneReader {
     if (k == "sphere_type") return sphere_type(l);
     if (k == "body") return body(l);
     if (k == "n_pair") return n_pair(l);
+    if (k == "psd") return psd(l);
+    if (k == "psd_bin") return psd_bin(l);
+    if (k == "component") return component(l);
+    if (k == "size_classes" || k == "size_tails" || k == "fine_tail") return sampling(l);
     if (k == "n") p.n = static_cast<int>(integer(l, l.value, 6, 400));
     else if (k == "kT") kT(l);
     else if (k == "temperature") temperature(l);
@@ -245,6 +277,7 @@ class SceneReader {
     else if (k == "dt") {
       // dt = auto: the recommended step of the hardest pair (sim/guards.h), set once the system is built.
       dt_auto_ = l.value == "auto";
+      dt_given_ = true;
       if (!dt_auto_) p.dt = positive(l, Dim::Time);
     }
     else if (k == "tau_p") p.tau_p = positive(l, Dim::Time);
@@ -333,6 +366,7 @@ class SceneReader {
 
   void cutoff(const Line& l) {
     Params& p = sc_.params;
+    cutoff_given_ = true;
     if (l.value == "auto") p.cutoff_mode = CutoffMode::Global;
     else if (l.value == "per_pair") p.cutoff_mode = CutoffMode::PerPair;
     else if (l.value.find_first_of("0123456789") == std::string::npos)
@@ -379,26 +413,23 @@ class SceneReader {
     return slash == std::string::npos ? "" : name_.substr(0, slash + 1);
   }
 
-  // body = rod|tetrahedron|octahedron K TYPE COUNT [A] | platelet square|hex K TYPE COUNT [A]
-  void shape_body(const Line& l, const std::vector<std::string>& w, size_t at, BodySpec& b) {
-    TemplateSpec& t = b.templ;
+  // rod|tetrahedron|octahedron K TYPE [A] | platelet square|hex K TYPE [A], from w[at] = K on.
+  void shape_template(const Line& l, const std::vector<std::string>& w, size_t at, TemplateSpec& t) const {
     const std::string k_label = t.shape == Shape::PlateletHex ? "RINGS" : "K (spheres per edge)";
     t.kind = TemplateSpec::Kind::Shape;
     t.k = static_cast<int>(integer(l, w[at], shape_min_k(t.shape), shape_max_k(t.shape), k_label));
     t.type = type_of(l, w[at + 1]);
-    body_count(l, w[at + 2], b);
-    if (w.size() == at + 4) {
-      t.spacing = number(l, w[at + 3], "spacing A");
-      if (!(t.spacing > 0)) fail(l, "spacing A must be > 0, got " + w[at + 3]);
+    if (w.size() == at + 3) {
+      t.spacing = number(l, w[at + 2], "spacing A");
+      if (!(t.spacing > 0)) fail(l, "spacing A must be > 0, got " + w[at + 2]);
     }
   }
 
-  void cluster_body(const Line& l, const std::vector<std::string>& w, BodySpec& b) {
+  void cluster_template(const Line& l, const std::string& file_word, BodySpec& b) const {
     b.templ.kind = TemplateSpec::Kind::Cluster;
-    b.file = !w[1].empty() && w[1][0] == '/' ? w[1] : scene_directory() + w[1];
+    b.file = !file_word.empty() && file_word[0] == '/' ? file_word : scene_directory() + file_word;
     const size_t slash = b.file.find_last_of('/');
     b.templ.name = "cluster " + b.file.substr(slash == std::string::npos ? 0 : slash + 1);
-    body_count(l, w[2], b);
     std::vector<std::string> names;
     for (const SphereType& t : sc_.system.types) names.push_back(t.name);
     Cluster c;
@@ -411,42 +442,228 @@ class SceneReader {
     b.templ.positions = c.positions;
   }
 
-  // body = sphere TYPE COUNT | body = cube K hollow|filled TYPE COUNT [A] | the shapes above | cluster FILE COUNT
-  void body(const Line& l) {
-    const std::vector<std::string> w = words(l.value);
-    BodySpec b;
-    b.line = l.number;
+  // The particle of a body or component line, its words without the count: 'sphere TYPE', 'cube K
+  // hollow|filled TYPE [A]', a shape, or 'cluster FILE'. False if w is none of these forms.
+  bool particle(const Line& l, const std::vector<std::string>& w, BodySpec& b) const {
+    TemplateSpec& t = b.templ;
     Shape kind;
-    if ((w.size() == 4 || w.size() == 5) && shape_from_name(w[0], &kind) && kind != Shape::PlateletSquare &&
+    if ((w.size() == 3 || w.size() == 4) && shape_from_name(w[0], &kind) && kind != Shape::PlateletSquare &&
         kind != Shape::PlateletHex) {
-      b.templ.shape = kind;
-      shape_body(l, w, 1, b);
-    } else if ((w.size() == 5 || w.size() == 6) && w[0] == "platelet") {
+      t.shape = kind;
+      shape_template(l, w, 1, t);
+    } else if ((w.size() == 4 || w.size() == 5) && w[0] == "platelet") {
       if (w[1] != "square" && w[1] != "hex") fail(l, "platelet must be 'square' or 'hex', got '" + w[1] + "'");
-      b.templ.shape = w[1] == "square" ? Shape::PlateletSquare : Shape::PlateletHex;
-      shape_body(l, w, 2, b);
-    } else if (w.size() == 3 && w[0] == "cluster") {
-      cluster_body(l, w, b);
-    } else if (w.size() == 3 && w[0] == "sphere") {
-      b.templ.kind = TemplateSpec::Kind::Sphere;
-      b.templ.type = type_of(l, w[1]);
-      body_count(l, w[2], b);
-    } else if ((w.size() == 5 || w.size() == 6) && w[0] == "cube") {
-      TemplateSpec& t = b.templ;
+      t.shape = w[1] == "square" ? Shape::PlateletSquare : Shape::PlateletHex;
+      shape_template(l, w, 2, t);
+    } else if (w.size() == 2 && w[0] == "cluster") {
+      cluster_template(l, w[1], b);
+    } else if (w.size() == 2 && w[0] == "sphere") {
+      t.kind = TemplateSpec::Kind::Sphere;
+      t.type = type_of(l, w[1]);
+    } else if ((w.size() == 4 || w.size() == 5) && w[0] == "cube") {
       t.kind = TemplateSpec::Kind::Cube;
       t.k = static_cast<int>(integer(l, w[1], 2, 100, "K (spheres per edge)"));
       if (w[2] != "hollow" && w[2] != "filled") fail(l, "cube fill must be 'hollow' or 'filled', got '" + w[2] + "'");
       t.hollow = w[2] == "hollow";
       t.type = type_of(l, w[3]);
-      body_count(l, w[4], b);
-      if (w.size() == 6) t.spacing = number(l, w[5], "cube spacing A");
-      if (w.size() == 6 && !(t.spacing > 0)) fail(l, "cube spacing A must be > 0, got " + w[5]);
+      if (w.size() == 5) t.spacing = number(l, w[4], "cube spacing A");
+      if (w.size() == 5 && !(t.spacing > 0)) fail(l, "cube spacing A must be > 0, got " + w[4]);
     } else {
-      fail(l, std::string(kBodyForms) + ", got '" + l.value + "'");
+      return false;
     }
+    return true;
+  }
+
+  // Where a body line's COUNT stands: after the particle's fixed words, before an optional spacing A.
+  static size_t count_position(const std::vector<std::string>& w) {
+    Shape kind;
+    if (w.empty()) return 0;
+    if (w[0] == "sphere" || w[0] == "cluster") return w.size() == 3 ? 2 : 0;
+    if (w[0] == "cube" || w[0] == "platelet") return w.size() == 5 || w.size() == 6 ? 4 : 0;
+    if (shape_from_name(w[0], &kind)) return w.size() == 4 || w.size() == 5 ? 3 : 0;
+    return 0;
+  }
+
+  // body = PARTICLE COUNT [A]: the particle forms above with COUNT after their fixed words.
+  void body(const Line& l) {
+    std::vector<std::string> w = words(l.value);
+    BodySpec b;
+    b.line = l.number;
+    const size_t at = count_position(w);
+    if (at == 0) fail(l, std::string(kBodyForms) + ", got '" + l.value + "'");
+    const std::string count = w[at];
+    w.erase(w.begin() + static_cast<long>(at));
+    if (!particle(l, w, b)) fail(l, std::string(kBodyForms) + ", got '" + l.value + "'");
+    body_count(l, count, b);
     total_bodies_ += b.count;
     if (total_bodies_ > 100000000) fail(l, "more than 100000000 bodies in all");
     bodies_.push_back(b);
+  }
+
+  // ---- size distributions and components ----
+
+  // A length of a size distribution: a number, in a real-units scene with an optional unit word (A, nm, um)
+  // after the line's last number; kept in Angstrom there until converted.
+  std::vector<double> psd_lengths(const Line& l, const std::vector<std::string>& w, size_t from, size_t n,
+                                  const std::string& unit) const {
+    double factor = 1.0;
+    if (!unit.empty()) {
+      if (!sc_.units.real())
+        fail(l, "unit '" + unit + "' in a reduced-units scene (sizes are in the scene's own length unit)");
+      if (unit == "A" || unit == "Angstrom") factor = 1.0;
+      else if (unit == "nm") factor = 10.0;
+      else if (unit == "um") factor = 1.0e4;
+      else fail(l, "unit '" + unit + "' does not belong: a size is in A, nm or um");
+    }
+    std::vector<double> out;
+    for (size_t k = from; k < from + n; ++k) {
+      const double v = number(l, w[k], "size");
+      if (!(v > 0.0)) fail(l, "size " + w[k] + " must be > 0");
+      out.push_back(v * factor);
+    }
+    return out;
+  }
+
+  static bool is_length_unit_word(const std::string& w) {
+    return w == "A" || w == "Angstrom" || w == "nm" || w == "um";
+  }
+
+  // psd = NAME lognormal MEDIAN GSD | rosin_rammler D' N | power_law D_MIN D_MAX Q |
+  //       quantiles D10 D50 D90 lognormal|rosin_rammler | table (then psd_bin lines); sizes may end in a unit.
+  void psd(const Line& l) {
+    std::vector<std::string> w = words(l.value);
+    std::string unit;
+    if (w.size() > 2 && is_length_unit_word(w.back())) {
+      unit = w.back();
+      w.pop_back();
+    }
+    if (w.size() < 2)
+      fail(l, "expected 'NAME lognormal MEDIAN GSD', 'NAME rosin_rammler D_PRIME SPREAD', 'NAME power_law D_MIN "
+              "D_MAX EXPONENT', 'NAME quantiles D10 D50 D90 lognormal|rosin_rammler' or 'NAME table', got '" +
+                  l.value + "'");
+    for (const PsdSpec& p : psds_)
+      if (p.name == w[0]) fail(l, "size distribution '" + w[0] + "' is defined twice (first on line " + std::to_string(p.line) + ")");
+    PsdSpec p;
+    p.line = l.number;
+    p.name = w[0];
+    p.form = w[1];
+    auto expect = [&](size_t n, const char* form) {
+      if (w.size() != n) fail(l, std::string("expected 'NAME ") + form + "', got '" + l.value + "'");
+    };
+    if (p.form == "lognormal") {
+      expect(4, "lognormal MEDIAN GSD");
+      p.sizes = psd_lengths(l, w, 2, 1, unit);
+      p.shape = number(l, w[3], "geometric standard deviation");
+      if (!(p.shape > 1.0)) fail(l, "the geometric standard deviation must be > 1 (e^sigma_ln), got " + w[3]);
+    } else if (p.form == "rosin_rammler") {
+      expect(4, "rosin_rammler D_PRIME SPREAD");
+      p.sizes = psd_lengths(l, w, 2, 1, unit);
+      p.shape = number(l, w[3], "spread n");
+      if (!(p.shape > 0.0)) fail(l, "the spread n must be > 0, got " + w[3]);
+    } else if (p.form == "power_law") {
+      expect(5, "power_law D_MIN D_MAX EXPONENT");
+      p.sizes = psd_lengths(l, w, 2, 2, unit);
+      p.shape = number(l, w[4], "exponent q");
+      if (!(p.sizes[0] < p.sizes[1])) fail(l, "D_MIN must be < D_MAX, got " + w[2] + " and " + w[3]);
+    } else if (p.form == "quantiles") {
+      expect(6, "quantiles D10 D50 D90 lognormal|rosin_rammler");
+      p.sizes = psd_lengths(l, w, 2, 3, unit);
+      if (!(p.sizes[0] < p.sizes[1])) fail(l, "d10 must be < d50, got " + w[2] + " and " + w[3]);
+      if (!(p.sizes[1] < p.sizes[2])) fail(l, "d50 must be < d90, got " + w[3] + " and " + w[4]);
+      if (w[5] != "lognormal" && w[5] != "rosin_rammler")
+        fail(l, "the form fitted to d10/d50/d90 must be 'lognormal' or 'rosin_rammler', got '" + w[5] + "'");
+      p.fit = w[5] == "lognormal" ? SizeDistribution::Form::LogNormal : SizeDistribution::Form::RosinRammler;
+    } else if (p.form == "table") {
+      expect(2, "table' (then one 'psd_bin = NAME D_LO D_HI PERCENT' line per bin");
+      if (!unit.empty()) fail(l, "a table's sizes are on its psd_bin lines: give the unit there");
+    } else {
+      fail(l, "unknown distribution form '" + p.form + "' (lognormal, rosin_rammler, power_law, quantiles, table)");
+    }
+    psds_.push_back(p);
+  }
+
+  // psd_bin = NAME D_LO D_HI PERCENT [unit]: one bin of a table, bins contiguous and in increasing size.
+  void psd_bin(const Line& l) {
+    std::vector<std::string> w = words(l.value);
+    std::string unit;
+    if (w.size() == 5 && is_length_unit_word(w.back())) {
+      unit = w.back();
+      w.pop_back();
+    }
+    if (w.size() != 4) fail(l, "expected 'NAME D_LO D_HI PERCENT', got '" + l.value + "'");
+    PsdSpec* p = nullptr;
+    for (PsdSpec& q : psds_)
+      if (q.name == w[0]) p = &q;
+    if (!p) fail(l, "unknown size distribution '" + w[0] + "' (define it with 'psd = " + w[0] + " table' first)");
+    if (p->form != "table") fail(l, "size distribution '" + w[0] + "' (line " + std::to_string(p->line) + ") is not a table");
+    const std::vector<double> edge = psd_lengths(l, w, 1, 2, unit);
+    const double percent = number(l, w[3], "percent");
+    if (percent < 0.0) fail(l, "a bin's percent must be >= 0, got " + w[3]);
+    if (!(edge[0] < edge[1])) fail(l, "D_LO must be < D_HI, got " + w[1] + " and " + w[2]);
+    if (!p->sizes.empty() && edge[0] != p->sizes.back())
+      fail(l, "the bin starts at " + w[1] + " but the previous one ends at " + std::to_string(p->sizes.back()) +
+                  ": bins must be contiguous and in increasing size");
+    if (p->sizes.empty()) p->sizes.push_back(edge[0]);
+    p->sizes.push_back(edge[1]);
+    p->percent.push_back(percent);
+    psd_bin_line_[p->name] = l.number;
+  }
+
+  // component = NAME PARTICLE psd=PSD [volume=F | mass=F density=RHO]
+  void component(const Line& l) {
+    const std::vector<std::string> all = words(l.value);
+    std::vector<std::string> w;
+    ComponentLine c;
+    c.line = l.number;
+    for (const std::string& x : all) {
+      const size_t eq = x.find('=');
+      if (eq == std::string::npos) {
+        w.push_back(x);
+        continue;
+      }
+      const std::string key = x.substr(0, eq), value = x.substr(eq + 1);
+      if (key == "psd") c.psd = value;
+      else if (key == "volume") c.volume = number(l, value, "volume fraction");
+      else if (key == "mass") c.mass = number(l, value, "mass fraction");
+      else if (key == "density") c.density = number(l, value, "density");
+      else fail(l, "unknown option '" + key + "=' (psd=, volume=, mass=, density=)");
+    }
+    if (w.size() < 2) fail(l, std::string(kComponentForms) + ", got '" + l.value + "'");
+    c.name = w[0];
+    for (const ComponentLine& o : components_)
+      if (o.name == c.name) fail(l, "component '" + c.name + "' is defined twice (first on line " + std::to_string(o.line) + ")");
+    BodySpec b;
+    if (!particle(l, std::vector<std::string>(w.begin() + 1, w.end()), b))
+      fail(l, std::string(kComponentForms) + ", got '" + l.value + "'");
+    c.templ = b.templ;
+    if (c.psd.empty()) fail(l, "needs its size distribution: psd=NAME (a 'psd = NAME ...' line)");
+    for (const char* key : {"volume", "mass", "density"}) {
+      const double v = std::string(key) == "volume" ? c.volume : std::string(key) == "mass" ? c.mass : c.density;
+      if (v < 0.0 || (v == 0.0 && l.value.find(std::string(key) + "=") != std::string::npos))
+        fail(l, std::string(key) + "= must be > 0, got " + std::to_string(v));
+    }
+    if (c.volume > 0.0 && c.mass > 0.0) fail(l, "give volume= or mass=, not both");
+    if (c.mass > 0.0 && c.density == 0.0) fail(l, "mass= needs the component's density=");
+    if (c.volume > 1.0 || c.mass > 1.0) fail(l, "a fraction must be in (0, 1], got '" + l.value + "'");
+    components_.push_back(c);
+  }
+
+  // size_classes = auto | N; size_tails = FINE COARSE (volume shares); fine_tail = raise | keep
+  void sampling(const Line& l) {
+    SizeSampling& s = sampling_;
+    if (l.key == "size_classes") {
+      s.classes = l.value == "auto" ? 0 : static_cast<int>(integer(l, l.value, 1, 256, "classes"));
+    } else if (l.key == "size_tails") {
+      const std::vector<std::string> w = words(l.value);
+      if (w.size() != 2) fail(l, "expected 'FINE COARSE' (volume shares left out at each end), got '" + l.value + "'");
+      s.fine_tail = number(l, w[0], "fine tail");
+      s.coarse_tail = number(l, w[1], "coarse tail");
+      for (double t : {s.fine_tail, s.coarse_tail})
+        if (!(t >= 0.0 && t <= 0.2)) fail(l, "each tail must be in 0..0.2, got '" + l.value + "'");
+    } else {
+      expect_word(l, l.value == "raise" || l.value == "keep", "'raise' or 'keep'");
+      s.keep_fine_tail = l.value == "keep";
+    }
   }
 
   // n_pair = TYPE_A TYPE_B N: the exponent of one pair of types (A A sets a type's own exponent).
@@ -509,6 +726,12 @@ class SceneReader {
       (b.fraction > 0.0 ? with_fraction : with_count) = &b;
       sum += b.fraction;
     }
+    if (!components_.empty()) {
+      if (with_fraction)
+        fail(line_of(*with_fraction), "gives a mole fraction, but 'bodies' is the number of bodies the components are "
+                                      "sampled into; give this body line a count");
+      return;
+    }
     if (!with_fraction) {
       if (bodies_line_)
         fail(*bodies_line_, "is the total shared by body lines that give mole fractions (x=F); every body line gives a count");
@@ -564,7 +787,9 @@ class SceneReader {
 
   void check_whole_file() {
     if (sc_.system.types.empty()) fail_file("no 'sphere_type = ...' line: the scene has no sphere types");
-    if (bodies_.empty()) fail_file("no 'body = ...' line: the scene has no bodies");
+    if (bodies_.empty() && components_.empty())
+      fail_file("no 'body = ...' or 'component = ...' line: the scene has no bodies");
+    check_components();
     if (sc_.units.real() && !have_temperature_) fail_file("units = real needs 'temperature' (kelvin)");
     resolve_fractions();
     check_start();
@@ -575,6 +800,78 @@ class SceneReader {
       fail(*pressure_line_, "ensemble = nvt (line " + std::to_string(ensemble_line_->number) +
                                 ") runs at constant volume, so a pressure would be ignored; remove one of them");
   }
+
+  // Components name defined size distributions, give their amounts one way, and the blend has a body total.
+  void check_components() {
+    if (components_.empty()) {
+      for (const char* key : {"size_classes", "size_tails", "fine_tail"})
+        for (const Line& l : lines_)
+          if (l.key == key) fail(l, "is for scenes with components (a 'component = ...' line): there is nothing to sample");
+      return;
+    }
+    if (!bodies_line_) fail_file("components need 'bodies = N': the number of bodies their size distributions are sampled into");
+    // A lattice spaced by the coarsest particle would start the fine ones far apart: a blend starts random.
+    if (!start_kind_line_) sc_.start = "random";
+    const ComponentLine* by_volume = nullptr;
+    const ComponentLine* by_mass = nullptr;
+    double sum = 0.0;
+    for (ComponentLine& c : components_) {
+      const Line& l = line_with(c.line);
+      PsdSpec* p = psd_named(c.psd);
+      if (!p) fail(l, "unknown size distribution '" + c.psd + "' (define it with 'psd = " + c.psd + " ...')");
+      p->used = true;
+      if (p->form == "table" && p->percent.empty())
+        fail(line_with(p->line), "table '" + p->name + "' has no bins (give 'psd_bin = " + p->name + " D_LO D_HI PERCENT' lines)");
+      if (c.volume == 0.0 && c.mass == 0.0) {
+        if (components_.size() > 1)
+          fail(l, "a blend of several components needs each one's amount: volume=F or mass=F density=RHO");
+        c.volume = 1.0;
+      }
+      (c.volume > 0.0 ? by_volume : by_mass) = &c;
+      sum += c.volume > 0.0 ? c.volume : c.mass;
+    }
+    if (by_volume && by_mass)
+      fail(line_with(by_mass->line), "gives a mass fraction while line " + std::to_string(by_volume->line) +
+                                         " gives a volume fraction; give every component's amount the same way");
+    if (std::fabs(sum - 1.0) > 1e-3)
+      fail_file("the components' " + std::string(by_mass ? "mass" : "volume") + " fractions sum to " +
+                std::to_string(sum) + ", not 1");
+  }
+
+  PsdSpec* psd_named(const std::string& name) {
+    for (PsdSpec& p : psds_)
+      if (p.name == name) return &p;
+    return nullptr;
+  }
+
+  const Line& line_with(int number) const {
+    for (const Line& l : lines_)
+      if (l.number == number) return l;
+    return lines_.front();
+  }
+
+  // The distribution a psd line describes, in internal units; a table's bad bins are reported at its last bin.
+  SizeDistribution distribution(const PsdSpec& p, std::string& origin) const {
+    const Line& l = line_with(p.form == "table" && psd_bin_line_.count(p.name) ? psd_bin_line_.at(p.name) : p.line);
+    try {
+      if (p.form == "lognormal") return SizeDistribution::log_normal(p.sizes[0], p.shape);
+      if (p.form == "rosin_rammler") return SizeDistribution::rosin_rammler(p.sizes[0], p.shape);
+      if (p.form == "power_law") return SizeDistribution::power_law(p.sizes[0], p.sizes[1], p.shape);
+      if (p.form == "table") return SizeDistribution::table(p.sizes, p.percent);
+      const QuantileFit f = fit_quantiles(p.sizes[0], p.sizes[1], p.sizes[2], p.fit);
+      const double u = sc_.units.length;
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "fitted to d10 %.4g, d50 %.4g, d90 %.4g %s: the fit's are %.4g, %.4g, %.4g (residual %.2f %%)",
+                    p.sizes[0] * u, p.sizes[1] * u, p.sizes[2] * u, length_unit_name(), f.d10_fit * u,
+                    f.d50_fit * u, f.d90_fit * u, 100.0 * f.residual);
+      origin = buf;
+      return f.psd;
+    } catch (const Error& e) {
+      fail(l, "size distribution '" + p.name + "': " + e.what());
+    }
+  }
+
+  const char* length_unit_name() const { return sc_.units.real() ? "A" : "l"; }
 
   // ---- step 3: real units -> internal units, once ----
 
@@ -599,6 +896,12 @@ class SceneReader {
       b.templ.spacing /= u.length;
       for (Vec3& q : b.templ.positions) q = (1.0 / u.length) * q;
     }
+    for (ComponentLine& c : components_) {
+      c.templ.spacing /= u.length;
+      for (Vec3& q : c.templ.positions) q = (1.0 / u.length) * q;
+    }
+    for (PsdSpec& p : psds_)
+      for (double& d : p.sizes) d /= u.length;
     if (pressure_line_ && pressure_line_->key == "beta_p") pressure_value_ *= u.length * u.length * u.length;
     if (pressure_line_ && pressure_line_->key == "pressure") pressure_value_ /= u.pressure;
   }
@@ -621,6 +924,17 @@ class SceneReader {
     st.packing_fraction = start_fraction_;
     st.attempts_per_body = start_attempts_;
     st.random_orientations = sc_.random_orientations;
+    for (const ComponentLine& c : components_) {
+      std::string origin;
+      SizeDistribution psd = distribution(*std::find_if(psds_.begin(), psds_.end(),
+                                                        [&](const PsdSpec& p) { return p.name == c.psd; }), origin);
+      d.blend.components.push_back(ComponentSpec{c.name, c.templ, psd, c.volume, c.mass, c.density, origin});
+    }
+    d.blend.bodies = static_cast<size_t>(bodies_total_);
+    d.blend.sampling = sampling_;
+    // A blend's sizes span decades: one cutoff sized by the largest sphere would give the smallest ones hundreds
+    // of neighbours, so a blend's pairs are cut at their own range unless the scene says otherwise.
+    if (!components_.empty() && !cutoff_given_) d.params.cutoff_mode = CutoffMode::PerPair;
     if (pressure_line_) {
       const std::string& key = pressure_line_->key;
       const PressureKey k = key == "p_star" ? PressureKey::PStar : key == "beta_p" ? PressureKey::BetaP : PressureKey::Pressure;
@@ -631,12 +945,21 @@ class SceneReader {
 
   void build() {
     BuiltSetup built;
+    const SetupDescription d = description();
     try {
-      built = build_setup(description());
+      built = build_setup(d);
     } catch (const RandomStartError& e) {
-      fail(*start_kind_line_, std::string(e.what()) + "; lower start_packing_fraction (or enlarge box), raise "
+      fail(start_kind_line_ ? *start_kind_line_ : *bodies_line_,
+           std::string(e.what()) + "; lower start_packing_fraction (or enlarge box), raise "
                                   "start_attempts, or use start = lattice");
+    } catch (const Error& e) {
+      if (components_.empty()) throw;
+      fail(*bodies_line_, e.what());  // the blend's sampling and box follow from its number of bodies
     }
+    sc_.components = std::move(built.components);
+    sc_.sampling = sampling_;
+    sc_.blend_solid_side = built.blend_solid_side;
+    sc_.blend_largest_cutoff = built.blend_largest_cutoff;
     sc_.system = std::move(built.system);
     sc_.params = std::move(built.params);
     sc_.size_volume_mean = built.size_volume_mean;
@@ -648,7 +971,8 @@ class SceneReader {
     sc_.lattice_spacing = built.lattice_spacing;
     sc_.start_packing_fraction = built.start_packing_fraction;
     Params& p = sc_.params;
-    if (dt_auto_) p.dt = recommended_dt(sc_.system, p);
+    // A blend's finest class sets its time step (masses scale with d^3): without a dt it takes the recommended one.
+    if (dt_auto_ || (!components_.empty() && !dt_given_)) p.dt = recommended_dt(sc_.system, p);
     if (sc_.report_every == 0) sc_.report_every = sc_.steps >= 10 ? sc_.steps / 10 : 1;
   }
 
@@ -657,10 +981,16 @@ class SceneReader {
   Scene sc_;
   std::map<std::string, int> type_index_;
   std::vector<BodySpec> bodies_;
+  std::vector<PsdSpec> psds_;
+  std::map<std::string, int> psd_bin_line_;  // a table's last bin line
+  std::vector<ComponentLine> components_;
+  SizeSampling sampling_;
+  bool cutoff_given_ = false;
   long long total_bodies_ = 0;
   VolumeConvention volume_ = VolumeConvention::Hull;
   bool have_temperature_ = false;
   bool dt_auto_ = false;
+  bool dt_given_ = false;
   double kelvin_ = 0.0;
   const Line* pressure_line_ = nullptr;
   double pressure_value_ = 0.0;  // p_star, beta_p or p (real: kcal/mol/A^3 until converted)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "io/units.h"
+#include "model/components.h"
 #include "model/params.h"
 #include "model/system.h"
 
@@ -30,6 +31,10 @@ struct Scene {
   bool random_orientations = false;
   std::string start = "lattice";  // "lattice" or "random" (model/random_start.h)
   double start_packing_fraction = 0.0;  // packing fraction of the start, either kind
+  std::vector<ComponentPlan> components;  // what each 'component' line became (model/components.h)
+  SizeSampling sampling;                  // how the components were sampled (the tails asked)
+  double blend_solid_side = 0.0;          // with components at constant pressure: BuiltSetup's
+  double blend_largest_cutoff = 0.0;
 };
 
 // Throws fpk::Error with a one-line message; name is used as FILE in messages.

@@ -135,6 +135,7 @@ std::vector<ComponentPlan> add_components(
     ComponentPlan plan;
     plan.name = spec.name;
     plan.psd = spec.psd.describe();
+    plan.psd_origin = spec.psd_origin;
     const double v_ref = particle_volume(types, spec.shape);
     if (!(v_ref > 0.0 && std::isfinite(v_ref)))
       throw Error("component '" + spec.name + "': its shape has no particle volume to size it by (give the cluster's volume)");

@@ -35,6 +35,7 @@ struct ComponentSpec {
   double volume_fraction = 0.0;
   double mass_fraction = 0.0;
   double density = 0.0;
+  std::string psd_origin;  // how the distribution was obtained, when not given directly (a d10/d50/d90 fit)
 };
 
 struct BlendSpec {
@@ -47,6 +48,7 @@ struct BlendSpec {
 struct ComponentPlan {
   std::string name;
   std::string psd;                  // SizeDistribution::describe() in the internal length unit
+  std::string psd_origin;           // ComponentSpec::psd_origin
   double reference_diameter = 0.0;  // d_ref: the shape's equivalent-volume diameter at its types' own size
   double volume_share_asked = 0.0;  // of the blend's solids (mass fractions converted by the densities)
   double volume_share_given = 0.0;  // of the sample's solids

@@ -14,6 +14,8 @@ namespace fpk {
 
 namespace {
 
+constexpr double kRandomClosePacking = 0.64;  // of equal spheres
+
 // A type's own exponent: its n_pair self override if any, else n, as the pair forces use it.
 int own_exponent(const SetupDescription& d, int type) {
   if (type < 0 || static_cast<size_t>(type) >= d.types.size())
@@ -132,7 +134,9 @@ void place_bodies(const SetupDescription& d, double largest_size, BuiltSetup& ou
 }
 
 // The blend's sample must fit its box: at constant pressure the box shrinks towards its solids' volume, and below
-// twice the largest cutoff the minimum image breaks. The solids at packing fraction 1 are a bound no run passes.
+// twice the largest cutoff the minimum image breaks. A box that would break before the solids reach the random
+// close packing of equal spheres (0.64) is refused here; a denser packing would stop the run with the
+// simulation's own box error, and `fillerpack check` prints the packing fraction at which that would happen.
 void check_blend_box(const SetupDescription& d, BuiltSetup& out) {
   const System& sys = out.system;
   std::vector<char> used(sys.types.size(), 0);
@@ -144,14 +148,15 @@ void check_blend_box(const SetupDescription& d, BuiltSetup& out) {
   const Params& p = d.params;
   out.blend_largest_cutoff = p.cutoff_mode == CutoffMode::Global && p.r_cut > 0.0 ? p.r_cut : 2.0 * d_max;
   out.blend_solid_side = det_root(bodies_volume(d.start.counts, sys.templates), 3);
-  if (!d.pressure || out.blend_solid_side > 2.0 * out.blend_largest_cutoff) return;
-  const double ratio = 2.0 * out.blend_largest_cutoff / out.blend_solid_side;
-  const double need = static_cast<double>(d.blend.bodies) * ratio * ratio * ratio * 0.64;
-  throw Error("the blend's " + std::to_string(d.blend.bodies) + " bodies cannot hold its coarsest particles: even "
-              "packed solid they fill a box of side " + std::to_string(out.blend_solid_side) +
+  const double side_at_rcp = out.blend_solid_side / det_root(kRandomClosePacking, 3);
+  if (!d.pressure || side_at_rcp > 2.0 * out.blend_largest_cutoff) return;
+  const double ratio = 2.0 * out.blend_largest_cutoff / side_at_rcp;
+  const double need = static_cast<double>(d.blend.bodies) * ratio * ratio * ratio;
+  throw Error("the blend's " + std::to_string(d.blend.bodies) + " bodies cannot hold its coarsest particles: at "
+              "packing fraction 0.64 they fill a box of side " + std::to_string(side_at_rcp) +
               ", and the box must stay above twice the largest cutoff, " + std::to_string(2.0 * out.blend_largest_cutoff) +
               "; give at least " + std::to_string(static_cast<long long>(std::ceil(need))) +
-              " bodies (the box at packing fraction 0.64), or a narrower distribution");
+              " bodies, or a narrower distribution");
 }
 
 SetupDescription with_blend_expanded(const SetupDescription& d, std::vector<ComponentPlan>& plans) {

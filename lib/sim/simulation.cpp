@@ -182,7 +182,8 @@ void Simulation::configure_machinery() {
         c.r_cut = par_.r_cut > 0.0 ? par_.r_cut : 2.0 * d_max;
       c.r_cut2 = c.r_cut * c.r_cut;
       c.inv_r_cut = 1.0 / c.r_cut;
-      cut[a * nt + b] = c.r_cut;
+      // A type no body uses has no pairs: its cutoff must not size the list's cells or the box's bound.
+      cut[a * nt + b] = used[a] && used[b] ? c.r_cut : 0.0;
     }
   list_.configure(cut, nt, par_.skin);
   require(sys_.box > 2.0 * list_.max_cut(),

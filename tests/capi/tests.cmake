@@ -22,3 +22,9 @@ add_executable(fpk_capi_shapes ${CMAKE_CURRENT_LIST_DIR}/shapes_test.c)
 target_link_libraries(fpk_capi_shapes PRIVATE fillerpack m)
 set_target_properties(fpk_capi_shapes PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 add_test(NAME capi_shapes COMMAND fpk_capi_shapes)
+
+# Blends with size distributions through the C ABI, against the same blend from a scene file.
+add_executable(fpk_capi_blend ${CMAKE_CURRENT_LIST_DIR}/blend_test.c)
+target_link_libraries(fpk_capi_blend PRIVATE fillerpack m)
+set_target_properties(fpk_capi_blend PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+add_test(NAME capi_blend COMMAND fpk_capi_blend ${PROJECT_SOURCE_DIR}/tests/data/blend.scene)

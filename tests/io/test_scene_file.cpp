@@ -376,7 +376,7 @@ TEST(SceneFile, SphereTypeAndBodyLinesAreChecked) {
 TEST(SceneFile, MissingSectionsAreWholeFileErrors) {
   EXPECT_EQ(error_of(""), "test.scene: no 'sphere_type = ...' line: the scene has no sphere types");
   EXPECT_EQ(error_of("# only a comment\n\n"), "test.scene: no 'sphere_type = ...' line: the scene has no sphere types");
-  EXPECT_EQ(error_of("sphere_type = s 1 1 1\n"), "test.scene: no 'body = ...' line: the scene has no bodies");
+  EXPECT_EQ(error_of("sphere_type = s 1 1 1\n"), "test.scene: no 'body = ...' or 'component = ...' line: the scene has no bodies");
   EXPECT_EQ(error_of(kBase + "ensemble = npt\n"), "test.scene: ensemble npt needs p_star, beta_p or pressure");
 }
 

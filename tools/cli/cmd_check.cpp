@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "blend_plan.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "force/pair_kernel.h"
@@ -35,10 +36,11 @@ std::string bytes(double b) {
   return buf;
 }
 
-void print_types(const fpk::Scene& sc, const fpk::Simulation& sim, const Shown& u) {
+void print_types(const fpk::Scene& sc, const fpk::Simulation& sim, const Shown& u, const BlendMembers& blend) {
   const fpk::Params& p = sim.params();
   std::printf("sphere types (Barker-Henderson diameter d; runs use the exact one):\n");
   for (size_t t = 0; t < sc.system.types.size(); ++t) {
+    if (blend.types.count(static_cast<int>(t))) continue;
     const fpk::SphereType& ty = sc.system.types[t];
     const int n = type_exponent(p, static_cast<int>(t));
     const double exact = sim.bh_diameter_of(static_cast<int>(t));
@@ -50,13 +52,20 @@ void print_types(const fpk::Scene& sc, const fpk::Simulation& sim, const Shown& 
                 u.length(exact), u.L.c_str(), u.length(paper), u.L.c_str(),
                 u.length(fpk::contact_length(ty.sigma, ty.epsilon, n, p.kT)), u.L.c_str());
   }
+  if (!blend.types.empty())
+    std::printf("  and %zu types of the components' size classes (the scaled types above; sizes in the blend's plan)\n",
+                blend.types.size());
 }
 
-void print_templates(const fpk::Scene& sc, const Shown& u) {
+void print_templates(const fpk::Scene& sc, const Shown& u, const BlendMembers& blend) {
   std::printf("body templates:\n");
   std::vector<size_t> count(sc.system.templates.size(), 0);
   for (const fpk::Body& b : sc.system.bodies) ++count[b.templ];
+  if (!blend.templates.empty())
+    std::printf("  %zu of the components' size classes (one per class with bodies; see the blend's plan)\n",
+                blend.templates.size());
   for (size_t k = 0; k < sc.system.templates.size(); ++k) {
+    if (blend.templates.count(static_cast<int>(k))) continue;
     const fpk::BodyTemplate& t = sc.system.templates[k];
     std::printf("  %zu: %s x %zu bodies: %d sphere(s), mass %g %s, principal moments (%g, %g, %g) %s %s^2\n", k,
                 t.name.c_str(), count[k], t.size(), u.mass(t.mass), u.M.c_str(), u.inertia(t.inertia.x),
@@ -85,22 +94,34 @@ void print_pressure(const fpk::Scene& sc, const fpk::Params& p, const Shown& u) 
   std::printf(" (T = %g %s)\n", u.temperature(p.kT), u.T.c_str());
 }
 
-void print_cutoffs(const fpk::Scene& sc, const fpk::Simulation& sim, const Shown& u) {
+void print_cutoffs(const fpk::Scene& sc, const fpk::Simulation& sim, const Shown& u, const BlendMembers& blend) {
   const fpk::Params& p = sim.params();
   const char* mode = p.cutoff_mode == fpk::CutoffMode::PerPair ? "per pair, r_c,ij = 2 d_ij"
                      : p.r_cut > 0                              ? "global, given in the scene"
                                                                 : "global, 2 x the largest BH diameter";
   std::printf("cutoffs (%s):\n", mode);
   const int nt = static_cast<int>(sc.system.types.size());
+  double blend_min = 0.0, blend_max = 0.0;
   for (int a = 0; a < nt; ++a)
-    for (int b = a; b < nt; ++b)
+    for (int b = a; b < nt; ++b) {
+      if (blend.types.count(a) || blend.types.count(b)) {
+        const double r = sim.cutoff(a, b);
+        blend_min = blend_min == 0.0 ? r : std::min(blend_min, r);
+        blend_max = std::max(blend_max, r);
+        continue;
+      }
       std::printf("  r_c(%s, %s) = %.6f %s\n", sc.system.types[a].name.c_str(), sc.system.types[b].name.c_str(),
                   u.length(sim.cutoff(a, b)), u.L.c_str());
+    }
+  if (!blend.types.empty())
+    std::printf("  pairs with the components' size classes: r_c from %.6f to %.6f %s\n", u.length(blend_min),
+                u.length(blend_max), u.L.c_str());
   std::printf("  Verlet-list skin %g %s: pairs are listed within r_c + skin (up to %.6f %s)\n", u.length(p.skin),
               u.L.c_str(), u.length(sim.neighbour_list().max_cut() + p.skin), u.L.c_str());
 }
 
-void print_neighbours_and_memory(const fpk::Simulation& sim) {
+// Returns the list's pairs at a packed state (the larger of the start's and the estimate at xi = 0.6).
+double print_neighbours_and_memory(const fpk::Simulation& sim) {
   const fpk::VerletList& list = sim.neighbour_list();
   const size_t n = sim.sphere_count();
   std::vector<uint32_t> per(n, 0);
@@ -115,17 +136,27 @@ void print_neighbours_and_memory(const fpk::Simulation& sim) {
   std::printf("neighbour list at the start: %zu pairs; per sphere %.2f on average (min %u, max %u)\n",
               list.pair_count(), n ? 2.0 * static_cast<double>(list.pair_count()) / static_cast<double>(n) : 0.0, mn,
               mx);
-  // The start lattice is dilute, so its list says little about a packed run; this
-  // bound (sphere density at xi = 0.6, no same-body exclusion) sizes the list there.
+  // The start is dilute, so its list says little about a packed run; this bound (the spheres of each type at
+  // their density at xi = 0.6, pairs of types within their own list range, no same-body exclusion) sizes the
+  // list there.
   const fpk::Observables o = sim.observables();
   const double r_list = list.max_cut() + list.skin();
   double dense_pairs = 0.0;
   if (std::isfinite(o.packing_fraction) && o.packing_fraction > 0) {
+    const fpk::System& sys = sim.system();
+    const int nt = static_cast<int>(sys.types.size());
+    std::vector<double> per_type(nt, 0.0);
+    for (const fpk::Body& b : sys.bodies)
+      for (int t : sys.templates[b.templ].sphere_types) per_type[t] += 1.0;
     const double dense_volume = o.volume * o.packing_fraction / 0.6;
-    const double per_sphere = static_cast<double>(n) / dense_volume * 4.0 / 3.0 * 3.14159265358979 * r_list * r_list * r_list;
-    dense_pairs = 0.5 * per_sphere * static_cast<double>(n);
-    std::printf("  packed to xi = 0.6 (rough estimate): about %.0f per sphere, %.3g pairs\n", per_sphere,
-                dense_pairs);
+    constexpr double kBall = 4.0 / 3.0 * 3.14159265358979;
+    for (int a = 0; a < nt; ++a)
+      for (int b = a; b < nt; ++b) {
+        const double r = sim.cutoff(a, b) + list.skin();
+        dense_pairs += (a == b ? 0.5 : 1.0) * per_type[a] * per_type[b] * kBall * r * r * r / dense_volume;
+      }
+    std::printf("  packed to xi = 0.6 (rough estimate): about %.0f per sphere, %.3g pairs\n",
+                n ? 2.0 * dense_pairs / static_cast<double>(n) : 0.0, dense_pairs);
   }
 
   // The state as the Simulation holds it; the list and the thread buffers from their layout (verlet_list.h,
@@ -145,6 +176,7 @@ void print_neighbours_and_memory(const fpk::Simulation& sim) {
   std::printf("memory (estimate, list packed to xi = 0.6): state %s, neighbour list %s, threads' buffers for other shares %s (%d thread(s)); total %s\n",
               bytes(state).c_str(), bytes(neighbours).c_str(), bytes(per_thread).c_str(), sim.params().threads,
               bytes(state + neighbours + per_thread).c_str());
+  return pairs;
 }
 
 void print_fixed_point(const fpk::Simulation& sim, const Shown& u) {
@@ -174,11 +206,13 @@ int cmd_check(const std::vector<std::string>& args) {
   std::printf("  start (%s): box side %.6f %s, volume %.6g %s, packing fraction xi = %.6f\n",
               sc.start == "random" ? "random, spheres of different bodies >= (d_i + d_j)/2 apart" : "simple cubic lattice",
               u.length(s.box), u.L.c_str(), u.volume(s.volume()), u.L3.c_str(), o.packing_fraction);
-  print_types(sc, sim, u);
-  print_templates(sc, u);
+  const BlendMembers blend = blend_members(sc);
+  print_types(sc, sim, u, blend);
+  print_templates(sc, u, blend);
   print_pressure(sc, sim.params(), u);
-  print_cutoffs(sc, sim, u);
-  print_neighbours_and_memory(sim);
+  print_cutoffs(sc, sim, u, blend);
+  const double packed_pairs = print_neighbours_and_memory(sim);
+  print_blend_plan(sc, sim, u, packed_pairs);
   print_fixed_point(sim, u);
   std::printf("time step: dt = %g %s; recommended %.4g %s (hardest pair at its contact length, omega dt = 0.1)%s\n",
               u.time(sc.params.dt), u.t.c_str(), u.time(sim.recommended_dt()), u.t.c_str(),
