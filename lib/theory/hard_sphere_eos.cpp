@@ -108,6 +108,18 @@ double bmcsl_packing_fraction(double p_star, const std::vector<double>& x, const
   return solve_eta(p_star, m[1] * m[2] / m[3], m[2] * m[2] * m[2] / (m[3] * m[3]));
 }
 
+double bmcsl_packing_fraction_from_moments(double p_star, const std::array<double, 4>& m) {
+  if (!(m[1] > 0 && m[2] > 0 && m[3] > 0)) throw Error("BMCSL: the diameter moments must be > 0");
+  return solve_eta(p_star, m[1] * m[2] / m[3], m[2] * m[2] * m[2] / (m[3] * m[3]));
+}
+
+std::array<double, 4> log_normal_number_moments(double volume_median, double sigma_ln) {
+  std::array<double, 4> m{};
+  for (int k = 0; k < 4; ++k)
+    m[k] = std::pow(volume_median, k) * std::exp(-3.0 * k * sigma_ln * sigma_ln + 0.5 * k * k * sigma_ln * sigma_ln);
+  return m;
+}
+
 double bmcsl_packing_fraction_from_beta_p(double beta_p, const std::vector<double>& x, const std::vector<double>& d) {
   return bmcsl_packing_fraction(beta_p * mean_d3(x, d), x, d);
 }

@@ -41,6 +41,15 @@ double bmcsl_reduced_pressure(double eta, const std::vector<double>& x, const st
 // Inverse: the packing fraction eta at which bmcsl_reduced_pressure(eta) = p_star.
 double bmcsl_packing_fraction(double p_star, const std::vector<double>& x, const std::vector<double>& d);
 
+// The same from the moments m_k = <d^k> (k = 0..3, number-weighted; m_0 = 1) of any diameter distribution,
+// discrete or continuous: BMCSL depends on the distribution only through m_1 m_2 / m_3 and m_2^3 / m_3^2.
+double bmcsl_packing_fraction_from_moments(double p_star, const std::array<double, 4>& m);
+
+// The number-weighted moments <d^k>, k = 0..3, of the particles of a log-normal VOLUME distribution (median d50
+// of the volume, sigma_ln = ln of the geometric standard deviation): the number distribution is log-normal with
+// the same sigma_ln and median d50 e^(-3 sigma_ln^2), so <d^k> = d50^k e^(-3 k sigma_ln^2 + k^2 sigma_ln^2 / 2).
+std::array<double, 4> log_normal_number_moments(double volume_median, double sigma_ln);
+
 // Inverses in terms of beta p: the number density and the packing fraction at which bmcsl_beta_p = beta_p.
 double bmcsl_number_density(double beta_p, const std::vector<double>& x, const std::vector<double>& d);
 double bmcsl_packing_fraction_from_beta_p(double beta_p, const std::vector<double>& x, const std::vector<double>& d);

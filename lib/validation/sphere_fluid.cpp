@@ -56,7 +56,10 @@ std::string fluid_scene_text(const FluidSpec& s) {
   if (s.cutoff_mode == CutoffMode::PerPair) t << "cutoff = per_pair\n";
   else if (s.r_cut > 0) t << "cutoff = " << s.r_cut << "\n";
   // beta p from the one-fluid p*; the scene's p_star for spheres uses the same <d^3>.
-  t << "beta_p = " << s.p_star / d3 << "\nlattice_spacing = " << spacing << "\nseed = " << s.seed
+  t << "beta_p = " << s.p_star / d3 << "\n";
+  if (s.random_start) t << "start = random\nstart_packing_fraction = " << s.start_xi << "\n";
+  else t << "lattice_spacing = " << spacing << "\n";
+  t << "seed = " << s.seed
     << "\nthreads = " << s.threads << "\nsteps = " << s.steps << "\n";
   return t.str();
 }

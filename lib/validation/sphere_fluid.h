@@ -26,6 +26,8 @@ struct FluidSpec {
   CutoffMode cutoff_mode = CutoffMode::Global;
   double r_cut = 0.0;       // global cutoff; 0 = 2 x the largest BH diameter
   double start_xi = 0.1;    // packing fraction of the simple cubic start (lowered if spheres would overlap)
+  bool random_start = false;  // start at start_xi by random placement instead (broad size distributions, whose
+                              // lattice would be spaced by the largest sphere)
   uint64_t seed = 1;
   int threads = 1;
   uint64_t steps = 20000;   // all of them sampled; MSER decides what was equilibration

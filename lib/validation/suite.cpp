@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "math/det_math.h"
+#include "model/size_classes.h"
 #include "model/sizes.h"
 #include "theory/hard_sphere_eos.h"
 #include "theory/virial.h"
@@ -34,12 +36,18 @@ void report(const SuiteOptions& o, const std::string& line) {
 struct Sizes {
   int mono_n, binary_n;
   uint64_t mono_steps, binary_steps, lammps_steps;
+  int poly_bodies;  // the log-normal's sample; the 10:1 binary has 19 + 19000 spheres either way (below)
+  uint64_t poly_steps;
 };
 
 Sizes sizes(bool full) {
-  if (full) return {4000, 1000, 40000, 30000, 40000};
-  return {500, 500, 20000, 20000, 0};
+  if (full) return {4000, 1000, 40000, 30000, 40000, 4000, 30000};
+  return {500, 500, 20000, 20000, 0, 2000, 12000};
 }
+
+// The 10:1 binary at equal volume fractions: 1000 small spheres per large one, and enough of both that the box
+// stays above twice the large pair's cutoff (2 x 2 d_large = 42.2 d_small) at p* = 1 (xi about 0.3).
+constexpr int kBinaryLarge = 19, kBinarySmall = 19000;
 
 FluidSpec base(const SuiteOptions& o, uint64_t steps) {
   FluidSpec s;
@@ -167,6 +175,49 @@ SuiteResult run_suite(const SuiteOptions& o) {
       }
     }
   }
+  if (wanted(o, "polydisperse")) {
+    const std::vector<double> p_list = o.full ? std::vector<double>{0.2, 0.5, 1.0} : std::vector<double>{1.0};
+    // The log-normal's finest class is about the unit sphere (sigma 1), so dt = 0.005 holds for all of it (every
+    // sphere has mass 1: masses change no equilibrium average, and the coarse classes then move no slower).
+    const double sigma_ln = 0.3, median = 2.0 * d;
+    const SizeSample sample = sample_size_classes(SizeDistribution::log_normal(median, std::exp(sigma_ln)),
+                                                  static_cast<size_t>(z.poly_bodies));
+    std::vector<FluidComponent> log_normal;
+    for (const SizeClass& c : sample.classes)
+      if (c.count > 0) log_normal.push_back({c.diameter / d, static_cast<int>(c.count)});
+    const std::vector<FluidComponent> binary = {{1.0, kBinarySmall}, {10.0, kBinaryLarge}};
+    const uint64_t binary_steps = o.full ? 30000 : 0;
+    for (const bool is_binary : {false, true}) {
+      if (is_binary && binary_steps == 0) continue;  // 19019 spheres: the full set only
+      const std::vector<FluidComponent>& comps = is_binary ? binary : log_normal;
+      std::vector<double> x, ds;
+      for (const FluidComponent& c : comps) {
+        x.push_back(c.count);
+        ds.push_back(bh_diameter(c.sigma, 1, n, 1));
+      }
+      for (double p_star : p_list) {
+        FluidSpec s = base(o, is_binary ? binary_steps : z.poly_steps);
+        s.components = comps;
+        s.p_star = p_star;
+        s.cutoff_mode = CutoffMode::PerPair;
+        s.random_start = true;
+        PolydispersePoint pt;
+        pt.mixture = is_binary ? "binary 10:1" : "log-normal sigma_ln 0.3";
+        pt.p_star = p_star;
+        pt.classes = static_cast<int>(comps.size());
+        pt.xi_bmcsl = theory::bmcsl_packing_fraction(p_star, x, ds);
+        pt.xi_bmcsl_psd = is_binary ? std::numeric_limits<double>::quiet_NaN()
+                                    : theory::bmcsl_packing_fraction_from_moments(
+                                          p_star, theory::log_normal_number_moments(median, sigma_ln));
+        start_near(s, pt.xi_bmcsl);
+        pt.run = run_fluid(s);
+        report(o, "poly    " + pt.mixture + fmt(" p* = %4.2f: xi = %.5f +- %.5f, BMCSL %.5f", p_star,
+                                                 pt.run.xi.stat.mean, pt.run.xi.stat.error, pt.xi_bmcsl) +
+                      fmt(", %.3g sphere-steps/s", pt.run.sphere_steps_per_second));
+        r.polydisperse.push_back(pt);
+      }
+    }
+  }
   return r;
 }
 
@@ -206,6 +257,12 @@ std::vector<std::string> suite_failures(const SuiteResult& r) {
       // (Which mode is faster is a benchmark's question, tools/bench/scenes/binary6to1*.scene, not a
       // validation criterion: a wall-clock comparison on a shared machine can fail for no physical reason.)
     }
+  }
+  for (const PolydispersePoint& p : r.polydisperse) {
+    const std::string what = p.mixture + fmt(" p* = %g", p.p_star);
+    equilibrated(p.run, what);
+    if (!(std::fabs(p.dev()) < 0.01))
+      f.push_back(what + fmt(": xi %.5f differs from BMCSL %.5f by more than 0.01", p.run.xi.stat.mean, p.xi_bmcsl));
   }
   return f;
 }

@@ -5,7 +5,10 @@
 //     the truncated potential), B3 (power law) and B4 (Mayer sampling of the truncated potential), p* <= 0.2;
 //   - the same model in LAMMPS (tests/../shared peers decks, values in lammps_reference.h), p* = 0.5 ... 10;
 //   - binary mixtures at p* = 1, x1 = x2 = 0.5, diameter ratio 1..6, at fixed d1 and at fixed <d^3>, with both
-//     cutoff modes, against BMCSL.
+//     cutoff modes, against BMCSL;
+//   - polydisperse mixtures at p* = 0.2, 0.5, 1: a log-normal volume distribution with sigma_ln = 0.3 (geometric
+//     standard deviation 1.35) sampled into size classes as a scene's component is (model/size_classes.h), and a
+//     10:1 binary at equal volume fractions, per-pair cutoffs, against BMCSL from the sample's diameter moments.
 // `quick` sizes everything for CI (about a minute on 2 cores); the full set is the documented one.
 #pragma once
 
@@ -22,7 +25,7 @@ struct SuiteOptions {
   bool full = false;
   int threads = 1;
   uint64_t seed = 2026;
-  std::vector<std::string> sections;                 // empty = all: eos, virial, lammps, binary
+  std::vector<std::string> sections;                 // empty = all: eos, virial, lammps, binary, polydisperse
   std::function<void(const std::string&)> progress;  // one line per finished point
 };
 
@@ -61,11 +64,22 @@ struct BinaryPoint {
   double xi_bmcsl = 0.0;
 };
 
+struct PolydispersePoint {
+  std::string mixture;  // "log-normal sigma_ln 0.3" or "binary 10:1"
+  double p_star = 0.0;
+  int classes = 0;
+  FluidResult run;
+  double xi_bmcsl = 0.0;      // BMCSL from the moments of the simulated classes' BH diameters
+  double xi_bmcsl_psd = 0.0;  // from the continuous distribution's moments (log-normal, untruncated); NaN else
+  double dev() const { return run.xi.stat.mean - xi_bmcsl; }
+};
+
 struct SuiteResult {
   std::vector<EosPoint> eos;
   std::vector<VirialPoint> virial;
   std::vector<LammpsPoint> lammps;
   std::vector<BinaryPoint> binary;
+  std::vector<PolydispersePoint> polydisperse;
 };
 
 SuiteResult run_suite(const SuiteOptions& opt);

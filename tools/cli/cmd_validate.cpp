@@ -64,6 +64,16 @@ void print_tables(const fpk::validation::SuiteResult& r) {
                   b.run.xi.stat.mean, b.run.xi.stat.error, b.xi_bmcsl, b.run.xi.stat.mean - b.xi_bmcsl,
                   b.run.sphere_steps_per_second, b.run.wall_seconds);
   }
+  if (!r.polydisperse.empty()) {
+    std::printf("\npolydisperse mixtures, per-pair cutoffs, against BMCSL from the moments of the simulated classes' BH\n"
+                "diameters (BMCSL(psd): from the untruncated log-normal's moments):\n");
+    std::printf("  %-24s %6s %7s %6s %18s %9s %9s %10s %6s %11s\n", "mixture", "p*", "classes", "N", "xi +- err",
+                "BMCSL", "xi-BMCSL", "BMCSL(psd)", "cut%", "sph-steps/s");
+    for (const PolydispersePoint& p : r.polydisperse)
+      std::printf("  %-24s %6.2f %7d %6d %9.5f +- %6.5f %9.5f %+9.5f %10.5f %5.0f%% %11.3g\n", p.mixture.c_str(), p.p_star,
+                  p.classes, p.run.spheres, p.run.xi.stat.mean, p.run.xi.stat.error, p.xi_bmcsl, p.dev(), p.xi_bmcsl_psd,
+                  100.0 * p.run.xi.cut.discarded / p.run.samples, p.run.sphere_steps_per_second);
+  }
 }
 
 std::string csv_text(const fpk::validation::SuiteResult& r) {
@@ -89,6 +99,12 @@ std::string csv_text(const fpk::validation::SuiteResult& r) {
     std::snprintf(line, sizeof line, "binary,%c,1,%.6g,%s,%.8f,%.8f,%.8f,%.4f,,,,,,%.3f\n", b.section, b.ratio,
                   mode_name(b.mode), b.run.xi.stat.mean, b.run.xi.stat.error, b.xi_bmcsl,
                   double(b.run.xi.cut.discarded) / b.run.samples, b.run.wall_seconds);
+    t += line;
+  }
+  for (const PolydispersePoint& p : r.polydisperse) {
+    std::snprintf(line, sizeof line, "polydisperse,%s,%.6g,,per-pair,%.8f,%.8f,%.8f,%.4f,,,,,,%.3f\n",
+                  p.mixture.c_str(), p.p_star, p.run.xi.stat.mean, p.run.xi.stat.error, p.xi_bmcsl,
+                  double(p.run.xi.cut.discarded) / p.run.samples, p.run.wall_seconds);
     t += line;
   }
   return t;

@@ -239,8 +239,8 @@ ValidateOptions parse_validate_options(const std::vector<std::string>& args) {
     else if (n == "--csv") o.csv = a.value("a file name");
     else if (n == "--section") {
       const std::string s = a.value("a section name");
-      if (s != "eos" && s != "virial" && s != "lammps" && s != "binary")
-        throw UsageError("option --section must be eos, virial, lammps or binary, got '" + s + "'");
+      if (s != "eos" && s != "virial" && s != "lammps" && s != "binary" && s != "polydisperse")
+        throw UsageError("option --section must be eos, virial, lammps, binary or polydisperse, got '" + s + "'");
       o.sections.push_back(s);
     } else unknown(n);
   }

@@ -118,7 +118,7 @@ const char* const kValidateUsage =
     "\n"
     "  --quick        the CI set: 500 spheres, short runs (about a minute on 2 cores; the default)\n"
     "  --full         the documented set: 4000 / 2000 spheres, long runs (about an hour on 2 cores)\n"
-    "  --section S    only these sections (repeatable): eos, virial, lammps, binary\n"
+    "  --section S    only these sections (repeatable): eos, virial, lammps, binary, polydisperse\n"
     "  --threads N    worker threads per run (results never depend on it)\n"
     "  --seed N       seed of every run (default 2026)\n"
     "  --csv FILE     the table as CSV (default validation.csv), for tools/plot/plot_validation.py\n"
