@@ -48,6 +48,7 @@ struct PsdSpec {
   SizeDistribution::Form fit = SizeDistribution::Form::LogNormal;  // quantiles: the form fitted
   std::vector<double> percent;  // table: per bin
   bool used = false;
+  std::string unit;  // the unit word its sizes were given in ("" = the scene's length unit)
 };
 
 struct ComponentLine {
@@ -547,6 +548,7 @@ class SceneReader {
     p.line = l.number;
     p.name = w[0];
     p.form = w[1];
+    p.unit = unit;
     auto expect = [&](size_t n, const char* form) {
       if (w.size() != n) fail(l, std::string("expected 'NAME ") + form + "', got '" + l.value + "'");
     };
@@ -859,10 +861,12 @@ class SceneReader {
       if (p.form == "power_law") return SizeDistribution::power_law(p.sizes[0], p.sizes[1], p.shape);
       if (p.form == "table") return SizeDistribution::table(p.sizes, p.percent);
       const QuantileFit f = fit_quantiles(p.sizes[0], p.sizes[1], p.sizes[2], p.fit);
-      const double u = sc_.units.length;
+      // In the unit the line gave its sizes in.
+      const double u = sc_.units.length / (p.unit == "um" ? 1.0e4 : p.unit == "nm" ? 10.0 : 1.0);
+      const std::string unit = p.unit.empty() ? length_unit_name() : p.unit;
       char buf[256];
       std::snprintf(buf, sizeof buf, "fitted to d10 %.4g, d50 %.4g, d90 %.4g %s: the fit's are %.4g, %.4g, %.4g (residual %.2f %%)",
-                    p.sizes[0] * u, p.sizes[1] * u, p.sizes[2] * u, length_unit_name(), f.d10_fit * u,
+                    p.sizes[0] * u, p.sizes[1] * u, p.sizes[2] * u, unit.c_str(), f.d10_fit * u,
                     f.d50_fit * u, f.d90_fit * u, 100.0 * f.residual);
       origin = buf;
       return f.psd;
@@ -971,7 +975,7 @@ class SceneReader {
     sc_.lattice_spacing = built.lattice_spacing;
     sc_.start_packing_fraction = built.start_packing_fraction;
     Params& p = sc_.params;
-    // A blend's finest class sets its time step (masses scale with d^3): without a dt it takes the recommended one.
+    // A blend's finest class sets its time step: without a dt the scene takes the recommended one.
     if (dt_auto_ || (!components_.empty() && !dt_given_)) p.dt = recommended_dt(sc_.system, p);
     if (sc_.report_every == 0) sc_.report_every = sc_.steps >= 10 ? sc_.steps / 10 : 1;
   }

@@ -134,7 +134,7 @@ std::vector<ComponentPlan> add_components(
     const ComponentSpec& spec = blend.components[c];
     ComponentPlan plan;
     plan.name = spec.name;
-    plan.psd = spec.psd.describe();
+    plan.psd = spec.psd;
     plan.psd_origin = spec.psd_origin;
     const double v_ref = particle_volume(types, spec.shape);
     if (!(v_ref > 0.0 && std::isfinite(v_ref)))
@@ -155,8 +155,7 @@ std::vector<ComponentPlan> add_components(
       for (int t : own) {
         SphereType st = types[t];
         st.name = types[t].name + "_" + spec.name + "_" + std::to_string(k + 1);
-        st.sigma *= f;
-        st.mass *= f * f * f;
+        st.sigma *= f;  // the mass stays: see components.h
         derived[t] = static_cast<int>(types.size());
         origin.push_back(t);
         types.push_back(st);

@@ -6,7 +6,11 @@
 // diameter of the shape built from its sphere types as defined ((6 V / pi)^(1/3), V its particle volume by the
 // scene's volume convention; a free sphere's d_ref is its Barker-Henderson diameter). Every length of the
 // particle scales with f: its types' sigma (so their BH diameters and contact lengths), an explicit site
-// spacing, a cluster's positions; masses scale with f^3, so a component has one density whatever the size.
+// spacing, a cluster's positions. Masses do not scale: every sphere keeps its reference type's mass. No
+// equilibrium average depends on the masses (the packing at a pressure is a configurational property), and equal
+// sphere masses let the coarse particles move as fast as the fine ones (with masses ~ d^3 a particle 20 times
+// larger would take 20^(5/2) ~ 1800 times longer to move its own size) while the time step stays that of the
+// finest spheres. The component's density enters only where mass fractions become volume fractions.
 //
 // The bodies asked for are shared between the components by number in proportion to volume fraction over mean
 // particle volume (iterated with each component's sample, whose fine cut may rise, until the counts settle);
@@ -15,6 +19,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,8 +52,8 @@ struct BlendSpec {
 // What a component became.
 struct ComponentPlan {
   std::string name;
-  std::string psd;                  // SizeDistribution::describe() in the internal length unit
-  std::string psd_origin;           // ComponentSpec::psd_origin
+  std::optional<SizeDistribution> psd;  // the component's distribution (always set; optional only for the default)
+  std::string psd_origin;               // ComponentSpec::psd_origin
   double reference_diameter = 0.0;  // d_ref: the shape's equivalent-volume diameter at its types' own size
   double volume_share_asked = 0.0;  // of the blend's solids (mass fractions converted by the densities)
   double volume_share_given = 0.0;  // of the sample's solids

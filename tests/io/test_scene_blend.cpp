@@ -114,7 +114,7 @@ TEST(SceneBlend, AShapedComponentIsTheShapeScaledToEachClassSize) {
     const SphereType& ty = s.system.types[t.sphere_types[0]];
     const double f = plan.sample.classes[k].diameter / plan.reference_diameter;
     EXPECT_NEAR(ty.sigma, f, 1e-14 * f);
-    EXPECT_NEAR(ty.mass, f * f * f, 1e-13 * f * f * f);  // one density for every size
+    EXPECT_EQ(ty.mass, 1.0);  // masses change no equilibrium average: every class keeps the reference's
     // The derived type keeps its reference type's exponent.
     bool has_18 = false;
     for (const ExponentOverride& o : s.params.n_overrides)

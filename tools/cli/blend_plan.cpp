@@ -17,13 +17,26 @@ constexpr double kSecondsPerPair = 7.5e-9;
 constexpr double kSecondsPerSphere = 20e-9;
 constexpr double kRandomClosePacking = 0.64;  // of equal spheres
 
-void print_classes(const fpk::ComponentPlan& c, const Shown& u) {
-  std::printf("    class      d_lo        d_hi        d (bodies)   bodies   volume share asked   given\n");
+// Particle sizes in the scene's length unit, or in micrometres in a real-units scene of particles above 100 nm.
+struct SizeUnit {
+  double per_internal;
+  std::string name;
+};
+SizeUnit size_unit(const fpk::Scene& sc, const Shown& u) {
+  double largest = 0.0;
+  for (const fpk::ComponentPlan& c : sc.components) largest = std::max(largest, c.sample.classes.back().d_hi);
+  if (u.real() && u.length(largest) >= 1.0e3) return {u.length(1.0) / 1.0e4, "um"};
+  return {u.length(1.0), u.L};
+}
+
+void print_classes(const fpk::ComponentPlan& c, const SizeUnit& s) {
+  std::printf("    class   d_lo (%s)   d_hi (%s)   d (%s)   bodies   volume share asked   given\n", s.name.c_str(),
+              s.name.c_str(), s.name.c_str());
   for (size_t k = 0; k < c.sample.classes.size(); ++k) {
     const fpk::SizeClass& cl = c.sample.classes[k];
-    std::printf("    %5zu  %10.5g  %10.5g  %10.5g   %8zu   %8.4f %%          %8.4f %%%s\n", k + 1, u.length(cl.d_lo),
-                u.length(cl.d_hi), u.length(cl.diameter), cl.count, 100.0 * cl.share_asked, 100.0 * cl.share_given,
-                cl.count == 0 ? "   (rounded to no body)" : "");
+    std::printf("    %5zu  %10.5g  %10.5g  %10.5g   %8zu   %8.4f %%          %8.4f %%%s\n", k + 1, cl.d_lo * s.per_internal,
+                cl.d_hi * s.per_internal, cl.diameter * s.per_internal, cl.count, 100.0 * cl.share_asked,
+                100.0 * cl.share_given, cl.count == 0 ? "   (rounded to no body)" : "");
   }
 }
 
@@ -65,14 +78,15 @@ void print_blend_plan(const fpk::Scene& sc, const fpk::Simulation& sim, const Sh
   std::printf("blend: %zu component(s) sampled into %zu bodies in %zu size classes (even in ln d; counts follow the "
               "VOLUME distribution Q3, sizes are equivalent-volume sphere diameters)\n",
               sc.components.size(), bodies, classes);
+  const SizeUnit su = size_unit(sc, u);
   for (const fpk::ComponentPlan& c : sc.components) {
     const fpk::BodyTemplate& first = sc.system.templates[*std::max_element(c.class_template.begin(), c.class_template.end())];
-    std::printf("  component %s: %s, %s%s%s\n", c.name.c_str(), first.name.c_str(), c.psd.c_str(),
-                c.psd_origin.empty() ? "" : "; ", c.psd_origin.c_str());
+    std::printf("  component %s: %s, %s%s%s\n", c.name.c_str(), first.name.c_str(),
+                c.psd->describe(su.per_internal, su.name).c_str(), c.psd_origin.empty() ? "" : "; ", c.psd_origin.c_str());
     std::printf("    its shape at its sphere types' own size has d_ref = %.6g %s; volume share of the solids asked %.4f "
-                "%%, given %.4f %%\n", u.length(c.reference_diameter), u.L.c_str(), 100.0 * c.volume_share_asked,
+                "%%, given %.4f %%\n", c.reference_diameter * su.per_internal, su.name.c_str(), 100.0 * c.volume_share_asked,
                 100.0 * c.volume_share_given);
-    print_classes(c, u);
+    print_classes(c, su);
     print_tails(c, sc.sampling);
   }
   const double side = sc.blend_solid_side, need = 2.0 * sc.blend_largest_cutoff;
