@@ -1,7 +1,7 @@
 """The Python host test of the C ABI: tools/python/fillerpack.py against the shared library.
 
-Run from this folder with FILLERPACK_LIB (the library), PYTHONPATH (tools/python), FPK_HOSTS_HASH and
-FPK_HOSTS_SCENE set, as tests/python/tests.cmake does:  python3 -m unittest -v test_host
+Run from this folder with FILLERPACK_LIB (the library), PYTHONPATH (tools/python), FPK_HOSTS_HASH,
+FPK_HOSTS_SCENE and FPK_BLEND_SCENE set, as tests/python/tests.cmake does:  python3 -m unittest -v test_host
 """
 
 import ctypes
@@ -20,6 +20,7 @@ from fillerpack import (FPK_ABI_VERSION, FPK_CANCELLED, FPK_ERR_INVALID, FPK_ERR
 HERE = os.path.dirname(os.path.abspath(__file__))
 HOSTS_HASH = os.environ.get("FPK_HOSTS_HASH", os.path.join(HERE, "..", "golden", "hosts_100steps.hash"))
 HOSTS_SCENE = os.environ.get("FPK_HOSTS_SCENE", os.path.join(HERE, "..", "data", "hosts.scene"))
+BLEND_SCENE = os.environ.get("FPK_BLEND_SCENE", os.path.join(HERE, "..", "data", "blend.scene"))
 
 N_CUBES = 8
 N_SPHERES = 8
@@ -503,6 +504,157 @@ class TestCustomSetup(unittest.TestCase):
             self.assertEqual(sim.step, 50)
             self.assertAlmostEqual(sim.volume, 1000.0, delta=1e-9)  # constant volume
             self.assertTrue(all(math.isfinite(v) for r in rows(sim.get_centres(), 3) for v in r))
+
+
+def blend(form, psd, bodies):
+    """tests/data/blend.scene through the setup calls (for the log-normal and 1500 bodies): one glass-bead
+    component of a one-type sphere blend, NPT at p* = 1 with per-pair cutoffs."""
+    sim = Simulation()
+    glass = sim.add_sphere_type("glass", 1.0, 1.0, 1.0)
+    bead = sim.add_sphere_template(glass)
+    component = sim.add_component("beads", bead, form, psd, volume_fraction=1.0)
+    assert component == 0, component
+    sim.set_blend(bodies, classes=0, fine_tail=0.005, coarse_tail=0.005, keep_fine_tail=False,
+                  start_packing_fraction=0.1)
+    sim.set_cutoff("per_pair")
+    sim.set_timestep(0.002)
+    sim.set_pressure_star(1.0)
+    sim.set_seed(11)
+    return sim
+
+
+# Every form, by name and by constant; the table: 4 edges, then 3 percents.
+FORMS = [("lognormal", [1.0, 1.35]), (fillerpack.PSD_LOG_NORMAL, (1.0, 1.35)),
+         ("rosin_rammler", [1.0, 3.0]), ("power_law", [0.5, 2.0, 1.5]),
+         ("quantiles_lognormal", [0.7, 1.0, 1.45]), ("quantiles_rosin_rammler", [0.7, 1.0, 1.45]),
+         ("table", [0.5, 0.8, 1.2, 2.0, 20.0, 50.0, 30.0]),
+         (fillerpack.PSD_TABLE, ([0.5, 0.8, 1.2, 2.0], [20.0, 50.0, 30.0]))]
+
+
+class TestBlend(unittest.TestCase):
+    def check_sample(self, sim, bodies):
+        """Every body is in a class, the given shares sum to 1 and the sample is close to the distribution (the
+        C host test's bounds: the distance counts a fine tail raised beyond the 0.5 % asked)."""
+        classes = sim.component_classes(0)
+        self.assertGreaterEqual(len(classes), 3)
+        self.assertEqual(len(classes), sim.component_class_count(0))
+        for k in classes:
+            self.assertIsInstance(k, fillerpack.SizeClass)
+            self.assertGreater(k.diameter, 0.0)
+            self.assertGreaterEqual(k.share_asked, 0.0)
+            self.assertGreaterEqual(k.share_given, 0.0)
+            self.assertEqual(k.bodies == 0, k.templ < 0, k)
+        diameters = [k.diameter for k in classes]
+        self.assertEqual(diameters, sorted(diameters))  # finest first
+        self.assertEqual(sum(k.bodies for k in classes), bodies)
+        self.assertAlmostEqual(sum(k.share_given for k in classes), 1.0, delta=1e-12)
+        sample = sim.component_sample(0)
+        fine, coarse, ks, share = sample
+        self.assertEqual((fine, coarse, ks, share),
+                         (sample.fine_tail, sample.coarse_tail, sample.ks_distance, sample.volume_share))
+        self.assertGreaterEqual(fine, 0.005 - 1e-15)
+        self.assertGreaterEqual(coarse, 0.0)
+        self.assertLess(ks, 0.06)
+        self.assertAlmostEqual(share, 1.0, delta=1e-12)
+        self.assertEqual(sim.counts()[0], bodies)
+        # the class templates are the bodies' templates, in their numbers
+        templates = [int(t) for t in sim.get_body_templates()]
+        for k in classes:
+            if k.bodies:
+                self.assertEqual(templates.count(k.templ), k.bodies, k)
+
+    def test_setup_calls_give_the_scene_state(self):
+        with blend("lognormal", [1.0, 1.35], 1500) as built, Simulation.from_scene(BLEND_SCENE) as loaded:
+            built.run(40)
+            self.check_sample(built, 1500)
+            self.check_sample(loaded, 1500)
+            # The same classes; their template indices differ by the reference template the setup calls add
+            # (template 0, which gets no bodies), a scene's component line has none.
+            self.assertEqual([k[:4] for k in built.component_classes(0)],
+                             [k[:4] for k in loaded.component_classes(0)])
+            self.assertEqual(built.component_sample(0), loaded.component_sample(0))
+            loaded.run(40)
+            self.assertEqual(loaded.step, 40)
+            self.assertEqual(built.state_hash_hex, loaded.state_hash_hex)
+
+    def test_every_form_samples(self):
+        for form, psd in FORMS:
+            with self.subTest(form=form), blend(form, psd, 2000) as sim:
+                sim.start()
+                self.check_sample(sim, 2000)
+
+    def test_mass_fraction(self):
+        # Two components by mass: the sample's volume shares follow the densities (equal masses, the denser
+        # component a third of the volume).
+        with Simulation() as sim:
+            glass = sim.add_sphere_type("glass", 1.0, 1.0, 1.0)
+            steel = sim.add_sphere_type("steel", 1.0, 1.0, 2.0)
+            beads = sim.add_component("beads", sim.add_sphere_template(glass), "lognormal", [1.0, 1.2],
+                                      mass_fraction=0.5, density=1.0)
+            shot = sim.add_component("shot", sim.add_sphere_template(steel), fillerpack.PSD_LOG_NORMAL, [1.0, 1.2],
+                                     mass_fraction=0.5, density=2.0)
+            self.assertEqual((beads, shot), (0, 1))
+            sim.set_blend(2000)
+            sim.set_cutoff("per_pair")
+            sim.start()
+            shares = [sim.component_sample(c).volume_share for c in (beads, shot)]
+            self.assertAlmostEqual(sum(shares), 1.0, delta=1e-12)
+            self.assertAlmostEqual(shares[1], 1.0 / 3.0, delta=0.005)  # classes round to whole bodies
+            self.assertEqual(sum(k.bodies for c in (beads, shot) for k in sim.component_classes(c)), 2000)
+
+    def expect(self, error, words, call, *args, **kwargs):
+        with self.assertRaises(error) as cm:
+            call(*args, **kwargs)
+        self.assertIs(type(cm.exception), error)
+        self.assertIn(words, cm.exception.message)
+        self.assertIn(words, str(cm.exception))
+        return cm.exception
+
+    def test_misuse_is_named(self):
+        Invalid, State = FillerpackInvalidError, FillerpackStateError
+        with Simulation() as sim:
+            glass = sim.add_sphere_type("glass", 1.0, 1.0, 1.0)
+            bead = sim.add_sphere_template(glass)
+            add = sim.add_component
+            good = [1.0, 1.35]
+            # the binding's own checks, before the C call
+            self.expect(Invalid, "psd_form 'gaussian' is not one of", add, "x", bead, "gaussian", good, 1.0)
+            self.expect(Invalid, "psd has 3 values, but form 0 takes 2", add, "x", bead, "lognormal",
+                        [1.0, 1.35, 2.0], 1.0)
+            self.expect(Invalid, "psd has 2 values, but form 2 takes 3", add, "x", bead, "power_law", good, 1.0)
+            self.expect(Invalid, "2n + 1 values", add, "x", bead, "table", [0.5, 0.8, 1.2, 2.0, 20.0, 80.0], 1.0)
+            self.expect(Invalid, "psd must be a sequence", add, "x", bead, "lognormal", 1.0, 1.0)
+            self.expect(Invalid, "psd must hold numbers", add, "x", bead, "lognormal", [1.0, None], 1.0)
+            self.expect(Invalid, "name must be a str", add, None, bead, "lognormal", good, 1.0)
+            self.expect(Invalid, "templ must be an integer", add, "x", 0.0, "lognormal", good, 1.0)
+            self.expect(Invalid, "templ = 4294967296 is out of range", add, "x", 2 ** 32, "lognormal", good, 1.0)
+            # the library's checks
+            self.expect(Invalid, "argument 'psd_form' is 9", add, "x", bead, 9, good, 1.0)
+            self.expect(Invalid, "argument 'templ' is 1", add, "x", bead + 1, "lognormal", good, 1.0)
+            self.expect(Invalid, "non-finite value at 1", add, "x", bead, "lognormal", [1.0, math.nan], 1.0)
+            self.expect(Invalid, "geometric standard deviation", add, "x", bead, "lognormal", [1.0, 0.5], 1.0)
+            self.expect(Invalid, "give the amount", add, "x", bead, "lognormal", good, 0.5, 0.5, 2.5)
+            self.expect(Invalid, "give the amount", add, "x", bead, "lognormal", good)
+            self.expect(Invalid, "argument 'density'", add, "x", bead, "lognormal", good, mass_fraction=0.5)
+            self.expect(Invalid, "sum to 90", add, "x", bead, "table", [0.5, 0.8, 1.2, 2.0, 20.0, 50.0, 20.0], 1.0)
+            self.expect(Invalid, "d10 < d50 < d90", add, "x", bead, "quantiles_lognormal", [1.0, 0.7, 1.45], 1.0)
+            self.expect(Invalid, "argument 'bodies' is 0", sim.set_blend, 0)
+            self.expect(Invalid, "tails must be in 0..0.2", sim.set_blend, 100, fine_tail=0.5)
+            self.expect(Invalid, "bodies must be an integer", sim.set_blend, 100.0)
+            # queries before start
+            for query in (sim.component_classes, sim.component_sample, sim.component_class_count):
+                self.expect(State, "has not started", query, 0)
+            # a blend without components says so at start; a blend is its own start
+            sim.set_blend(100)
+            self.expect(State, "a blend is its own start", sim.place_on_lattice, [10])
+            self.expect(Invalid, "no component was added", sim.start)
+        with blend("lognormal", [1.0, 1.35], 1000) as sim:
+            sim.start()
+            self.expect(Invalid, "argument 'component' is 1", sim.component_classes, 1)
+            self.expect(Invalid, "argument 'cls' is 1000", sim.component_class, 0, 1000)
+            self.expect(Invalid, "component = -2147483649 is out of range", sim.component_sample, -2 ** 31 - 1)
+            self.expect(State, "setup is frozen", sim.add_component, "x", 0, "lognormal", [1.0, 1.35], 1.0)
+            self.expect(State, "setup is frozen", sim.set_blend, 100)
 
 
 if __name__ == "__main__":

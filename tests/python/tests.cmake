@@ -9,7 +9,7 @@ if(FPK_PYTHON)
            WORKING_DIRECTORY ${CMAKE_CURRENT_LIST_DIR})
   set_tests_properties(host_python PROPERTIES
     TIMEOUT 600
-    ENVIRONMENT "FILLERPACK_LIB=$<TARGET_FILE:fillerpack>;PYTHONPATH=${PROJECT_SOURCE_DIR}/tools/python;FPK_HOSTS_HASH=${PROJECT_SOURCE_DIR}/tests/golden/hosts_100steps.hash;FPK_HOSTS_SCENE=${PROJECT_SOURCE_DIR}/tests/data/hosts.scene;PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "FILLERPACK_LIB=$<TARGET_FILE:fillerpack>;PYTHONPATH=${PROJECT_SOURCE_DIR}/tools/python;FPK_HOSTS_HASH=${PROJECT_SOURCE_DIR}/tests/golden/hosts_100steps.hash;FPK_HOSTS_SCENE=${PROJECT_SOURCE_DIR}/tests/data/hosts.scene;FPK_BLEND_SCENE=${PROJECT_SOURCE_DIR}/tests/data/blend.scene;PYTHONDONTWRITEBYTECODE=1")
   if(FPK_SANITIZE)
     # The interpreter is not sanitized: preload the ASan runtime; Python's own allocations are not ours to leak-check.
     # libstdc++ is preloaded too, or ASan cannot intercept __cxa_throw in the library's exceptions.

@@ -37,6 +37,8 @@ __all__ = [
     "CUTOFF_GLOBAL", "CUTOFF_PER_PAIR", "INTEGRATOR_NO_SQUISH", "INTEGRATOR_FINCHAM",
     "VOLUME_HULL", "VOLUME_UNION",
     "COMPRESSION_OFF", "COMPRESSION_AUTO", "COMPRESSION_RAMP",
+    "PSD_LOG_NORMAL", "PSD_ROSIN_RAMMLER", "PSD_POWER_LAW", "PSD_QUANTILES_LOG_NORMAL",
+    "PSD_QUANTILES_ROSIN_RAMMLER", "PSD_TABLE", "SizeClass", "ComponentSample",
     "FillerpackError", "FillerpackNullError", "FillerpackInvalidError", "FillerpackIOError",
     "FillerpackNumericError", "FillerpackBufferSizeError", "FillerpackStateError", "FillerpackCancelled",
     "Cancelled", "FillerpackInternalError", "FillerpackLibraryError",
@@ -65,6 +67,13 @@ VOLUME_UNION = 1
 COMPRESSION_OFF = 0   # fpk_sim_set_compression modes
 COMPRESSION_AUTO = 1
 COMPRESSION_RAMP = 2
+# fpk_sim_add_component size-distribution forms; psd holds, by form:
+PSD_LOG_NORMAL = 0                # median, geometric standard deviation (> 1)
+PSD_ROSIN_RAMMLER = 1             # characteristic size d' (63.2 % finer), spread n
+PSD_POWER_LAW = 2                 # d_min, d_max, exponent q
+PSD_QUANTILES_LOG_NORMAL = 3      # d10, d50, d90: a log-normal fitted to them
+PSD_QUANTILES_ROSIN_RAMMLER = 4   # d10, d50, d90: a Rosin-Rammler fitted to them
+PSD_TABLE = 5                     # n + 1 increasing bin edges, then n bin percents summing to 100
 
 _STATUS_NAMES = {
     FPK_OK: "FPK_OK", FPK_ERR_NULL: "FPK_ERR_NULL", FPK_ERR_INVALID: "FPK_ERR_INVALID",
@@ -184,6 +193,14 @@ _PROTOTYPES = {
     "fpk_sim_add_template": (_STATUS, [_SIM, c_int64, P(c_double), P(c_int32), c_double, P(c_int32)]),
     "fpk_sim_add_bodies": (_STATUS, [_SIM, c_int32, c_int64, P(c_double), P(c_double)]),
     "fpk_sim_place_on_lattice": (_STATUS, [_SIM, P(c_int64), c_int64, c_double, c_int32]),
+    # blends
+    "fpk_sim_add_component": (_STATUS, [_SIM, c_char_p, c_int32, c_int32, P(c_double), c_int64, c_double,
+                                        c_double, c_double, P(c_int32)]),
+    "fpk_sim_set_blend": (_STATUS, [_SIM, c_int64, c_int32, c_double, c_double, c_int32, c_double]),
+    "fpk_sim_component_class_count": (_STATUS, [_SIM, c_int32, P(c_int64)]),
+    "fpk_sim_component_class": (_STATUS, [_SIM, c_int32, c_int64, P(c_double), P(c_int64), P(c_double),
+                                          P(c_double), P(c_int32)]),
+    "fpk_sim_component_sample": (_STATUS, [_SIM, c_int32, P(c_double), P(c_double), P(c_double), P(c_double)]),
     "fpk_sim_set_box": (_STATUS, [_SIM, c_double]),
     "fpk_sim_set_exponent": (_STATUS, [_SIM, c_int32]),
     "fpk_sim_set_temperature": (_STATUS, [_SIM, c_double]),
@@ -447,6 +464,18 @@ _VOLUME_NAMES = {"hull": VOLUME_HULL, "union": VOLUME_UNION}
 _INTEGRATOR_NAMES = {"no_squish": INTEGRATOR_NO_SQUISH, "no-squish": INTEGRATOR_NO_SQUISH,
                      "fincham": INTEGRATOR_FINCHAM}
 _COMPRESSION_NAMES = {"off": COMPRESSION_OFF, "auto": COMPRESSION_AUTO, "ramp": COMPRESSION_RAMP}
+# The scene format's names (docs/scene-format.md, "Blends") and the C constants' spellings.
+_PSD_NAMES = {"lognormal": PSD_LOG_NORMAL, "log_normal": PSD_LOG_NORMAL,
+              "rosin_rammler": PSD_ROSIN_RAMMLER, "rosin-rammler": PSD_ROSIN_RAMMLER,
+              "power_law": PSD_POWER_LAW, "power-law": PSD_POWER_LAW,
+              "quantiles_lognormal": PSD_QUANTILES_LOG_NORMAL, "quantiles_log_normal": PSD_QUANTILES_LOG_NORMAL,
+              "quantiles_rosin_rammler": PSD_QUANTILES_ROSIN_RAMMLER, "table": PSD_TABLE}
+# The number of psd values each form takes (the table's, 2n + 1, is checked apart).
+_PSD_LENGTHS = {PSD_LOG_NORMAL: (2, "median, geometric standard deviation"),
+                PSD_ROSIN_RAMMLER: (2, "characteristic size, spread"),
+                PSD_POWER_LAW: (3, "d_min, d_max, exponent"),
+                PSD_QUANTILES_LOG_NORMAL: (3, "d10, d50, d90"),
+                PSD_QUANTILES_ROSIN_RAMMLER: (3, "d10, d50, d90")}
 
 
 def _named(fn, name, value, names):
@@ -457,6 +486,71 @@ def _named(fn, name, value, names):
             raise FillerpackInvalidError(FPK_ERR_INVALID, "%s: %s %r is not one of %s"
                                          % (fn, name, value, ", ".join(sorted(names)))) from None
     return _int(fn, name, value, _I32)
+
+
+def _psd_values(fn, form, psd):
+    """(ctypes buffer, length) of a size distribution's values, its length checked against the form's.
+
+    A table may be given flat (edges, then percents) or as the pair (edges, percents)."""
+    if form == PSD_TABLE and isinstance(psd, (tuple, list)) and len(psd) == 2 and \
+            all(not isinstance(p, (str, bytes)) and hasattr(p, "__len__") for p in psd):
+        psd = list(psd[0]) + list(psd[1])
+    if isinstance(psd, (str, bytes)) or not hasattr(psd, "__iter__"):
+        raise FillerpackInvalidError(FPK_ERR_INVALID, "%s: psd must be a sequence of numbers, not %s"
+                                     % (fn, type(psd).__name__))
+    buf, n = _double_buffer(fn, "psd", psd, 1)
+    if form in _PSD_LENGTHS:
+        want, what = _PSD_LENGTHS[form]
+        if n != want:
+            raise FillerpackInvalidError(FPK_ERR_INVALID, "%s: psd has %d values, but form %d takes %d (%s)"
+                                         % (fn, n, form, want, what))
+    elif form == PSD_TABLE and (n < 3 or n % 2 == 0):
+        raise FillerpackInvalidError(FPK_ERR_INVALID, "%s: psd has %d values, but a table of n bins takes n + 1 "
+                                     "edges and n percents (2n + 1 values, n >= 1)" % (fn, n))
+    return buf, n  # an unknown form goes to the library, which names it
+
+
+class SizeClass(tuple):
+    """One size class of a blend component's sample (Simulation.component_classes), finest first: diameter
+    (the bodies' equivalent-volume sphere diameter), bodies (their number), share_asked (the distribution's
+    volume share for the class), share_given (the share the sample gives it), templ (the template its bodies
+    use, -1 for a class that rounded to no body)."""
+
+    __slots__ = ()
+    _fields = ("diameter", "bodies", "share_asked", "share_given", "templ")
+
+    def __new__(cls, diameter, bodies, share_asked, share_given, templ):
+        return tuple.__new__(cls, (diameter, bodies, share_asked, share_given, templ))
+
+    diameter = property(lambda self: self[0])
+    bodies = property(lambda self: self[1])
+    share_asked = property(lambda self: self[2])
+    share_given = property(lambda self: self[3])
+    templ = property(lambda self: self[4])
+
+    def __repr__(self):
+        return "SizeClass(diameter=%r, bodies=%r, share_asked=%r, share_given=%r, templ=%r)" % tuple(self)
+
+
+class ComponentSample(tuple):
+    """How a blend component was sampled (Simulation.component_sample): fine_tail and coarse_tail (the volume
+    shares of its distribution left out below and above its classes), ks_distance (the Kolmogorov-Smirnov
+    distance of the sample to the distribution's volume CDF), volume_share (the component's share of the
+    sample's solid volume)."""
+
+    __slots__ = ()
+    _fields = ("fine_tail", "coarse_tail", "ks_distance", "volume_share")
+
+    def __new__(cls, fine_tail, coarse_tail, ks_distance, volume_share):
+        return tuple.__new__(cls, (fine_tail, coarse_tail, ks_distance, volume_share))
+
+    fine_tail = property(lambda self: self[0])
+    coarse_tail = property(lambda self: self[1])
+    ks_distance = property(lambda self: self[2])
+    volume_share = property(lambda self: self[3])
+
+    def __repr__(self):
+        return "ComponentSample(fine_tail=%r, coarse_tail=%r, ks_distance=%r, volume_share=%r)" % tuple(self)
 
 
 # ---- the simulation ----
@@ -617,6 +711,68 @@ class Simulation:
         buf, n = _int_buffer(fn, "counts", counts, c_int64, _I64)
         self._call(fn, "fpk_sim_place_on_lattice", buf, n, _float(fn, "spacing", spacing),
                    1 if random_orientations else 0)
+
+    # -- blends (docs/scene-format.md, "Blends") --
+    def add_component(self, name, templ, psd_form, psd, volume_fraction=0.0, mass_fraction=0.0, density=0.0):
+        """A component of the blend: template templ's particle (at its sphere types' own size) with a size
+        distribution, its amount a volume fraction of the solids or a mass fraction (with density); give one
+        fraction, the other 0. Returns the component's index (0, 1, ...).
+
+        psd_form: "lognormal", "rosin_rammler", "power_law", "quantiles_lognormal", "quantiles_rosin_rammler",
+        "table" or a PSD_* constant; psd: its values (see the PSD_* constants), for "table" the n + 1 edges then
+        the n percents, flat or as (edges, percents). Template templ itself gets no bodies: the size classes get
+        scaled copies of it. Sizes are equivalent-volume sphere diameters in the internal length unit."""
+        fn = "add_component"
+        if not isinstance(name, (str, bytes)):
+            raise FillerpackInvalidError(FPK_ERR_INVALID, "%s: name must be a str" % fn)
+        bname = _no_nul(fn, "name", name.encode("utf-8") if isinstance(name, str) else name)
+        templ = _int(fn, "templ", templ, _I32)
+        form = _named(fn, "psd_form", psd_form, _PSD_NAMES)
+        buf, n = _psd_values(fn, form, psd)
+        out = c_int32()
+        self._call(fn, "fpk_sim_add_component", bname, templ, form, buf, n,
+                   _float(fn, "volume_fraction", volume_fraction), _float(fn, "mass_fraction", mass_fraction),
+                   _float(fn, "density", density), ctypes.byref(out))
+        return out.value
+
+    def set_blend(self, bodies, classes=0, fine_tail=0.005, coarse_tail=0.005, keep_fine_tail=False,
+                  start_packing_fraction=0.0):
+        """Sample the components into `bodies` bodies at start, `classes` size classes per component (0 =
+        auto), leaving out the volume shares fine_tail and coarse_tail (0..0.2); the fine cut is raised when the
+        bodies cannot hold the coarsest class, unless keep_fine_tail. The bodies start at random places at
+        packing fraction start_packing_fraction (0 = 0.1): a blend is its own start (place_on_lattice and
+        add_bodies then raise FillerpackStateError). Per-pair cutoffs are the caller's choice (set_cutoff)."""
+        fn = "set_blend"
+        self._call(fn, "fpk_sim_set_blend", _int(fn, "bodies", bodies, _I64), _int(fn, "classes", classes, _I32),
+                   _float(fn, "fine_tail", fine_tail), _float(fn, "coarse_tail", coarse_tail),
+                   1 if keep_fine_tail else 0, _float(fn, "start_packing_fraction", start_packing_fraction))
+
+    def component_class_count(self, component):
+        """The number of size classes of a component's sample (after start)."""
+        fn = "component_class_count"
+        out = c_int64()
+        self._call(fn, "fpk_sim_component_class_count", _int(fn, "component", component, _I32), ctypes.byref(out))
+        return out.value
+
+    def component_class(self, component, cls):
+        """Size class cls (0 = finest) of a component's sample, a SizeClass (after start)."""
+        fn = "component_class"
+        d, n, asked, given, templ = c_double(), c_int64(), c_double(), c_double(), c_int32()
+        self._call(fn, "fpk_sim_component_class", _int(fn, "component", component, _I32), _int(fn, "cls", cls, _I64),
+                   ctypes.byref(d), ctypes.byref(n), ctypes.byref(asked), ctypes.byref(given), ctypes.byref(templ))
+        return SizeClass(d.value, n.value, asked.value, given.value, templ.value)
+
+    def component_classes(self, component):
+        """Every size class of a component's sample, finest first: a list of SizeClass (after start)."""
+        return [self.component_class(component, k) for k in range(self.component_class_count(component))]
+
+    def component_sample(self, component):
+        """A ComponentSample (fine_tail, coarse_tail, ks_distance, volume_share) of a component (after start)."""
+        fn = "component_sample"
+        fine, coarse, ks, share = c_double(), c_double(), c_double(), c_double()
+        self._call(fn, "fpk_sim_component_sample", _int(fn, "component", component, _I32), ctypes.byref(fine),
+                   ctypes.byref(coarse), ctypes.byref(ks), ctypes.byref(share))
+        return ComponentSample(fine.value, coarse.value, ks.value, share.value)
 
     def set_box(self, side):
         self._call("set_box", "fpk_sim_set_box", _float("set_box", "side", side))
