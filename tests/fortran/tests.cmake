@@ -28,9 +28,15 @@ set_target_properties(fpk_fortran_host PROPERTIES
                       LINKER_LANGUAGE Fortran)
 target_link_libraries(fpk_fortran_host PRIVATE fpk_fortran_bindings)
 
+add_executable(fpk_fortran_blend ${CMAKE_CURRENT_LIST_DIR}/blend_test.f90)
+set_target_properties(fpk_fortran_blend PROPERTIES
+                      Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fortran_modules/blend_test
+                      LINKER_LANGUAGE Fortran)
+target_link_libraries(fpk_fortran_blend PRIVATE fpk_fortran_bindings)
+
 # Standard Fortran 2008 only (gfortran); the project's -Wall -Wextra (-Werror) apply as to every language.
 if(CMAKE_Fortran_COMPILER_ID STREQUAL "GNU")
-  foreach(t fpk_fortran_bindings fpk_fortran_host)
+  foreach(t fpk_fortran_bindings fpk_fortran_host fpk_fortran_blend)
     target_compile_options(${t} PRIVATE $<$<COMPILE_LANGUAGE:Fortran>:-std=f2008 -pedantic>)
   endforeach()
 endif()
@@ -39,3 +45,6 @@ add_test(NAME host_fortran
          COMMAND fpk_fortran_host ${PROJECT_SOURCE_DIR}/tests/golden/hosts_100steps.hash
                  ${PROJECT_SOURCE_DIR}/tests/data/hosts.scene)
 set_tests_properties(host_fortran PROPERTIES TIMEOUT 300)
+add_test(NAME host_fortran_blend
+         COMMAND fpk_fortran_blend ${PROJECT_SOURCE_DIR}/tests/data/blend.scene)
+set_tests_properties(host_fortran_blend PROPERTIES TIMEOUT 300)

@@ -32,7 +32,7 @@ module fillerpack
 
   ! ---- version of the header these bindings were written against ----
   integer(c_int32_t), parameter, public :: FPK_VERSION_MAJOR = 0
-  integer(c_int32_t), parameter, public :: FPK_VERSION_MINOR = 2
+  integer(c_int32_t), parameter, public :: FPK_VERSION_MINOR = 3
   integer(c_int32_t), parameter, public :: FPK_VERSION_PATCH = 0
   ! FPK_ABI_VERSION of the header. Fortran names are case-insensitive, so the C macro's name would clash with
   ! the function fpk_abi_version(): compare fpk_abi_version() with FPK_BINDINGS_ABI_VERSION instead.
@@ -61,6 +61,13 @@ module fillerpack
   integer(c_int32_t), parameter, public :: FPK_COMPRESSION_OFF = 0
   integer(c_int32_t), parameter, public :: FPK_COMPRESSION_AUTO = 1
   integer(c_int32_t), parameter, public :: FPK_COMPRESSION_RAMP = 2
+  ! ---- fpk_sim_add_component size-distribution forms; psd(:) holds, by form: ----
+  integer(c_int32_t), parameter, public :: FPK_PSD_LOG_NORMAL = 0   ! median, geometric standard deviation
+  integer(c_int32_t), parameter, public :: FPK_PSD_ROSIN_RAMMLER = 1  ! characteristic size d', spread n
+  integer(c_int32_t), parameter, public :: FPK_PSD_POWER_LAW = 2    ! d_min, d_max, exponent q
+  integer(c_int32_t), parameter, public :: FPK_PSD_QUANTILES_LOG_NORMAL = 3     ! d10, d50, d90 (fitted)
+  integer(c_int32_t), parameter, public :: FPK_PSD_QUANTILES_ROSIN_RAMMLER = 4  ! d10, d50, d90 (fitted)
+  integer(c_int32_t), parameter, public :: FPK_PSD_TABLE = 5  ! n + 1 edges, then n percents (2n + 1 values)
 
   public :: fpk_progress_fn
   public :: fpk_version, fpk_abi_version, fpk_last_error
@@ -73,6 +80,8 @@ module fillerpack
   public :: fpk_sim_set_cutoff, fpk_sim_set_integrator, fpk_sim_set_skin, fpk_sim_set_threads, fpk_sim_start
   public :: fpk_sim_set_volume_convention
   public :: fpk_sim_set_compression
+  public :: fpk_sim_add_component, fpk_sim_add_component_f, fpk_sim_set_blend
+  public :: fpk_sim_component_class_count, fpk_sim_component_class, fpk_sim_component_sample
   public :: fpk_sim_run, fpk_sim_run_with_progress
   public :: fpk_sim_counts, fpk_sim_get_centres, fpk_sim_get_orientations, fpk_sim_get_momenta
   public :: fpk_sim_get_angular_momenta, fpk_sim_get_sphere_positions, fpk_sim_get_body_templates
@@ -233,6 +242,78 @@ module fillerpack
       integer(c_int32_t), value :: random_orientations
       integer(c_int) :: status
     end function fpk_sim_place_on_lattice
+
+    ! ---- blends of fillers with size distributions (setup; docs/scene-format.md, "Blends") ----
+    ! fpk_status fpk_sim_add_component(fpk_sim* sim, const char* name, int32_t templ, int32_t psd_form,
+    !                                  const double* psd, int64_t psd_len, double volume_fraction,
+    !                                  double mass_fraction, double density, int32_t* component);
+    ! psd_form: FPK_PSD_*; psd: psd_len values. Give volume_fraction or mass_fraction (with density), the other 0.
+    function fpk_sim_add_component(sim, name, templ, psd_form, psd, psd_len, volume_fraction, mass_fraction, &
+                                   density, component) bind(C, name="fpk_sim_add_component") result(status)
+      import :: c_int, c_int32_t, c_int64_t, c_ptr, c_char, c_double
+      type(c_ptr), value :: sim
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int32_t), value :: templ, psd_form
+      real(c_double), intent(in) :: psd(*)
+      integer(c_int64_t), value :: psd_len
+      real(c_double), value :: volume_fraction, mass_fraction, density
+      integer(c_int32_t), intent(out) :: component
+      integer(c_int) :: status
+    end function fpk_sim_add_component
+
+    ! fpk_status fpk_sim_set_blend(fpk_sim* sim, int64_t bodies, int32_t classes, double fine_tail,
+    !                              double coarse_tail, int32_t keep_fine_tail, double start_packing_fraction);
+    ! classes 0 = auto; tails 0..0.2 (the scene defaults are 0.005); start_packing_fraction 0 = 0.1.
+    function fpk_sim_set_blend(sim, bodies, classes, fine_tail, coarse_tail, keep_fine_tail, &
+                               start_packing_fraction) bind(C, name="fpk_sim_set_blend") result(status)
+      import :: c_int, c_int32_t, c_int64_t, c_ptr, c_double
+      type(c_ptr), value :: sim
+      integer(c_int64_t), value :: bodies
+      integer(c_int32_t), value :: classes
+      real(c_double), value :: fine_tail, coarse_tail
+      integer(c_int32_t), value :: keep_fine_tail
+      real(c_double), value :: start_packing_fraction
+      integer(c_int) :: status
+    end function fpk_sim_set_blend
+
+    ! fpk_status fpk_sim_component_class_count(const fpk_sim* sim, int32_t component, int64_t* classes);
+    ! After start; component and class indices are 0-based, as in C.
+    function fpk_sim_component_class_count(sim, component, classes) &
+        bind(C, name="fpk_sim_component_class_count") result(status)
+      import :: c_int, c_int32_t, c_int64_t, c_ptr
+      type(c_ptr), value :: sim
+      integer(c_int32_t), value :: component
+      integer(c_int64_t), intent(out) :: classes
+      integer(c_int) :: status
+    end function fpk_sim_component_class_count
+
+    ! fpk_status fpk_sim_component_class(const fpk_sim* sim, int32_t component, int64_t cls, double* diameter,
+    !                                    int64_t* bodies, double* share_asked, double* share_given,
+    !                                    int32_t* templ);
+    ! templ is -1 for a class that rounded to no body.
+    function fpk_sim_component_class(sim, component, cls, diameter, bodies, share_asked, share_given, templ) &
+        bind(C, name="fpk_sim_component_class") result(status)
+      import :: c_int, c_int32_t, c_int64_t, c_ptr, c_double
+      type(c_ptr), value :: sim
+      integer(c_int32_t), value :: component
+      integer(c_int64_t), value :: cls
+      real(c_double), intent(out) :: diameter
+      integer(c_int64_t), intent(out) :: bodies
+      real(c_double), intent(out) :: share_asked, share_given
+      integer(c_int32_t), intent(out) :: templ
+      integer(c_int) :: status
+    end function fpk_sim_component_class
+
+    ! fpk_status fpk_sim_component_sample(const fpk_sim* sim, int32_t component, double* fine_tail,
+    !                                     double* coarse_tail, double* ks_distance, double* volume_share);
+    function fpk_sim_component_sample(sim, component, fine_tail, coarse_tail, ks_distance, volume_share) &
+        bind(C, name="fpk_sim_component_sample") result(status)
+      import :: c_int, c_int32_t, c_ptr, c_double
+      type(c_ptr), value :: sim
+      integer(c_int32_t), value :: component
+      real(c_double), intent(out) :: fine_tail, coarse_tail, ks_distance, volume_share
+      integer(c_int) :: status
+    end function fpk_sim_component_sample
 
     ! fpk_status fpk_sim_set_box(fpk_sim* sim, double side);
     function fpk_sim_set_box(sim, side) bind(C, name="fpk_sim_set_box") result(status)
@@ -618,6 +699,23 @@ contains
     integer(c_int) :: status
     status = fpk_sim_add_sphere_type(sim, fpk_c_string(name), sigma, epsilon, mass, type)
   end function fpk_sim_add_sphere_type_f
+
+  ! fpk_sim_add_component with a Fortran string name and an assumed-shape psd (its length is size(psd)).
+  function fpk_sim_add_component_f(sim, name, templ, psd_form, psd, volume_fraction, mass_fraction, density, &
+                                   component) result(status)
+    type(c_ptr), intent(in) :: sim
+    character(len=*), intent(in) :: name
+    integer(c_int32_t), intent(in) :: templ, psd_form
+    real(c_double), intent(in) :: psd(:)
+    real(c_double), intent(in) :: volume_fraction, mass_fraction, density
+    integer(c_int32_t), intent(out) :: component
+    integer(c_int) :: status
+    real(c_double) :: values(max(size(psd), 1))  ! contiguous, and never zero-length (an address C can read)
+    values = 0.0_c_double
+    values(1:size(psd)) = psd
+    status = fpk_sim_add_component(sim, fpk_c_string(name), templ, psd_form, values, int(size(psd), c_int64_t), &
+                                   volume_fraction, mass_fraction, density, component)
+  end function fpk_sim_add_component_f
 
   function fpk_sim_save_checkpoint_f(sim, path) result(status)
     type(c_ptr), intent(in) :: sim
