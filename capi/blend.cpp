@@ -134,6 +134,14 @@ fpk_status fpk_sim_set_blend(fpk_sim* sim, int64_t bodies, int32_t classes, doub
   return FPK_OK;
 }
 
+fpk_status fpk_sim_component_count(const fpk_sim* sim, int32_t* components) {
+  FPK_ENTRY;
+  FPK_TRY(need_started(__func__, sim));
+  FPK_TRY(need_pointer(__func__, components, "components"));
+  *components = static_cast<int32_t>(sim->components.size());
+  return FPK_OK;
+}
+
 fpk_status fpk_sim_component_class_count(const fpk_sim* sim, int32_t component, int64_t* classes) {
   FPK_ENTRY;
   FPK_TRY(need_component(__func__, sim, component));

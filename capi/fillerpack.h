@@ -130,10 +130,14 @@ FPK_API fpk_status fpk_sim_add_component(fpk_sim* sim, const char* name, int32_t
  * fpk_sim_add_bodies are then FPK_ERR_STATE. Per-pair cutoffs are the caller's choice (fpk_sim_set_cutoff). */
 FPK_API fpk_status fpk_sim_set_blend(fpk_sim* sim, int64_t bodies, int32_t classes, double fine_tail,
                                      double coarse_tail, int32_t keep_fine_tail, double start_packing_fraction);
+/* After start (also for a scene's components, fpk_sim_from_scene): how many components were sampled. */
+FPK_API fpk_status fpk_sim_component_count(const fpk_sim* sim, int32_t* components);
 /* After start: component's sample. *classes: its number of size classes (finest first). */
 FPK_API fpk_status fpk_sim_component_class_count(const fpk_sim* sim, int32_t component, int64_t* classes);
 /* Class cls of a component: its bodies' size, their number, the volume share of the distribution asked for it,
- * the share the sample gives it, and the template its bodies use (-1 for a class that rounded to no body). */
+ * the share the sample gives it, and the template its bodies use (-1 for a class that rounded to no body). The
+ * classes' templates follow the caller's own (a blend built by these calls keeps the shape templates it was
+ * given, a scene has none), so compare classes by size and count, not by template index. */
 FPK_API fpk_status fpk_sim_component_class(const fpk_sim* sim, int32_t component, int64_t cls, double* diameter,
                                            int64_t* bodies, double* share_asked, double* share_given, int32_t* templ);
 /* The volume shares of a component's distribution left out below and above its classes, the sample's

@@ -77,6 +77,11 @@ static void same_bits_as_the_scene(const char* scene) {
   check_sample(sim, 1500);
   CHECK(fpk_sim_state_hash(sim, &built) == FPK_OK);
   CHECK(fpk_sim_from_scene(scene, &from_file) == FPK_OK);
+  {
+    int32_t components = 0;
+    CHECK(fpk_sim_component_count(from_file, &components) == FPK_OK && components == 1);
+    CHECK(fpk_sim_component_count(sim, &components) == FPK_OK && components == 1);
+  }
   check_sample(from_file, 1500);
   CHECK(fpk_sim_run(from_file, 40) == FPK_OK);
   CHECK(fpk_sim_state_hash(from_file, &loaded) == FPK_OK);

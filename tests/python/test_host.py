@@ -568,6 +568,7 @@ class TestBlend(unittest.TestCase):
             built.run(40)
             self.check_sample(built, 1500)
             self.check_sample(loaded, 1500)
+            self.assertEqual((built.component_count(), loaded.component_count()), (1, 1))
             # The same classes; their template indices differ by the reference template the setup calls add
             # (template 0, which gets no bodies), a scene's component line has none.
             self.assertEqual([k[:4] for k in built.component_classes(0)],

@@ -81,7 +81,7 @@ module fillerpack
   public :: fpk_sim_set_volume_convention
   public :: fpk_sim_set_compression
   public :: fpk_sim_add_component, fpk_sim_add_component_f, fpk_sim_set_blend
-  public :: fpk_sim_component_class_count, fpk_sim_component_class, fpk_sim_component_sample
+  public :: fpk_sim_component_count, fpk_sim_component_class_count, fpk_sim_component_class, fpk_sim_component_sample
   public :: fpk_sim_run, fpk_sim_run_with_progress
   public :: fpk_sim_counts, fpk_sim_get_centres, fpk_sim_get_orientations, fpk_sim_get_momenta
   public :: fpk_sim_get_angular_momenta, fpk_sim_get_sphere_positions, fpk_sim_get_body_templates
@@ -275,6 +275,14 @@ module fillerpack
       real(c_double), value :: start_packing_fraction
       integer(c_int) :: status
     end function fpk_sim_set_blend
+
+    ! fpk_status fpk_sim_component_count(const fpk_sim* sim, int32_t* components);
+    function fpk_sim_component_count(sim, components) bind(C, name="fpk_sim_component_count") result(status)
+      import :: c_int, c_int32_t, c_ptr
+      type(c_ptr), value :: sim
+      integer(c_int32_t), intent(out) :: components
+      integer(c_int) :: status
+    end function fpk_sim_component_count
 
     ! fpk_status fpk_sim_component_class_count(const fpk_sim* sim, int32_t component, int64_t* classes);
     ! After start; component and class indices are 0-based, as in C.

@@ -197,6 +197,7 @@ _PROTOTYPES = {
     "fpk_sim_add_component": (_STATUS, [_SIM, c_char_p, c_int32, c_int32, P(c_double), c_int64, c_double,
                                         c_double, c_double, P(c_int32)]),
     "fpk_sim_set_blend": (_STATUS, [_SIM, c_int64, c_int32, c_double, c_double, c_int32, c_double]),
+    "fpk_sim_component_count": (_STATUS, [_SIM, P(c_int32)]),
     "fpk_sim_component_class_count": (_STATUS, [_SIM, c_int32, P(c_int64)]),
     "fpk_sim_component_class": (_STATUS, [_SIM, c_int32, c_int64, P(c_double), P(c_int64), P(c_double),
                                           P(c_double), P(c_int32)]),
@@ -746,6 +747,12 @@ class Simulation:
         self._call(fn, "fpk_sim_set_blend", _int(fn, "bodies", bodies, _I64), _int(fn, "classes", classes, _I32),
                    _float(fn, "fine_tail", fine_tail), _float(fn, "coarse_tail", coarse_tail),
                    1 if keep_fine_tail else 0, _float(fn, "start_packing_fraction", start_packing_fraction))
+
+    def component_count(self):
+        """The number of components sampled (after start; a scene's too)."""
+        out = c_int32()
+        self._call("component_count", "fpk_sim_component_count", ctypes.byref(out))
+        return out.value
 
     def component_class_count(self, component):
         """The number of size classes of a component's sample (after start)."""
