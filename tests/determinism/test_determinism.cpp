@@ -38,6 +38,36 @@ TEST(Determinism, ThreadCountNeverChangesTheStateWithSizeClasses) {
   for (int threads : {2, 3}) EXPECT_EQ(hex64(hash(threads)), hex64(reference)) << threads << " threads";
 }
 
+// A blend's size classes are sphere types of their own, each pair with its own cutoff: threads, skins and a
+// restart must not change its bits either.
+TEST(Determinism, ABlendOfEighteenSizeClassesGivesTheSameStateForAnyThreadsSkinOrRestart) {
+  const int steps = 300;
+  auto hash = [&](int threads, double skin) {
+    auto sim = test::make_sim(test::kBlend18Classes, "blend", threads, skin);
+    sim->run(steps);
+    EXPECT_FALSE(sim->neighbour_list().lower_slot_first()) << "the list was not built by size class";
+    return sim->state_hash();
+  };
+  const Scene sc = parse_scene(test::kBlend18Classes, "blend");
+  ASSERT_EQ(sc.components.size(), 2u);
+  ASSERT_EQ(sc.components[0].sample.classes.size(), 18u);
+  const uint64_t reference = hash(1, 0.3);
+  for (int threads : {2, 3}) EXPECT_EQ(hex64(hash(threads, 0.3)), hex64(reference)) << threads << " threads";
+  EXPECT_EQ(hex64(hash(2, 0.8)), hex64(reference)) << "skin 0.8";
+
+  char dir[] = "/tmp/fpk_blend_XXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  const std::string path = std::string(dir) + "/blend.ckpt";
+  Simulation first(sc.system, sc.params);
+  first.run(steps / 2);
+  first.save_checkpoint(path);
+  std::unique_ptr<Simulation> resumed = Simulation::load_checkpoint(path, 3);
+  resumed->run(steps - steps / 2);
+  EXPECT_EQ(hex64(resumed->state_hash()), hex64(reference)) << "restart";
+  std::remove(path.c_str());
+  rmdir(dir);
+}
+
 TEST(Determinism, SkinNeverChangesTheState) {
   auto a = test::make_sim(test::kCubeSphereNpt, "cube-sphere", 2, 0.3);
   auto b = test::make_sim(test::kCubeSphereNpt, "cube-sphere", 2, 0.8);

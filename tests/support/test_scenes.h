@@ -65,6 +65,24 @@ tau_p = 2
 seed = 14
 )";
 
+// A blend of 18 size classes: a log-normal (sigma_ln 0.3) of spheres beside a narrower one of rods, 1500 bodies
+// at p* = 1 with per-pair cutoffs (the blend defaults: random start, recommended dt), so that every class pair
+// has its own cutoff and the list is built by size class.
+inline const char* kBlend18Classes = R"(
+n = 12
+sphere_type = glass 1 1 1
+sphere_type = fibre 1 1 1
+psd = beads lognormal 2 1.35
+psd = rods lognormal 2.5 1.1
+component = beads sphere glass psd=beads volume=0.8
+component = fibres rod 3 fibre psd=rods volume=0.2
+size_classes = 18
+bodies = 1500
+p_star = 1
+tau_p = 2
+seed = 1618
+)";
+
 // 27 of the paper's cubes on the 2l superlattice (start p* about 0.1) at p* = 20: the hard case of the
 // compression protocol and the guards (no compression key: each test adds the one it needs).
 inline const char* kCubesLatticeToPStar20 = R"(
