@@ -38,6 +38,10 @@ if(Python3_Interpreter_FOUND)
            $<TARGET_FILE:fillerpack_cli> ${FPK_CLI_SCENE} ${CMAKE_CURRENT_LIST_DIR}/../data/bad_key.scene
            ${FPK_CLI_WORK}/errors)
   set_tests_properties(cli_errors PROPERTIES TIMEOUT 60)
+  add_test(NAME cli_blend_plan COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/blend_plan_test.py
+           $<TARGET_FILE:fillerpack_cli> ${PROJECT_SOURCE_DIR}/tests/data/blend.scene ${FPK_CLI_SCENE}
+           ${FPK_CLI_WORK}/blend_plan)
+  set_tests_properties(cli_blend_plan PROPERTIES TIMEOUT 60)
 else()
   message(STATUS "python3 not found: the scripted CLI tests (resume, interrupt, outputs, errors) are skipped")
 endif()

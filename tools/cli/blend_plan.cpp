@@ -106,4 +106,28 @@ void print_blend_plan(const fpk::Scene& sc, const fpk::Simulation& sim, const Sh
               1e3 * seconds, listed_pairs, 1e9 * kSecondsPerPair, sim.sphere_count(), 1e9 * kSecondsPerSphere);
 }
 
+std::string blend_plan_csv(const fpk::Scene& sc, const Shown& u) {
+  const SizeUnit su = size_unit(sc, u);
+  std::string t = "kind,component,class,d_lo,d_hi,d,bodies,share_asked,share_given,unit\n";
+  char line[512];
+  for (const fpk::ComponentPlan& c : sc.components) {
+    for (size_t k = 0; k < c.sample.classes.size(); ++k) {
+      const fpk::SizeClass& cl = c.sample.classes[k];
+      std::snprintf(line, sizeof line, "class,%s,%zu,%.9g,%.9g,%.9g,%zu,%.9g,%.9g,%s\n", c.name.c_str(), k + 1,
+                    cl.d_lo * su.per_internal, cl.d_hi * su.per_internal, cl.diameter * su.per_internal, cl.count,
+                    cl.share_asked, cl.share_given, su.name.c_str());
+      t += line;
+    }
+    // The distribution between its 0.1 % and 99.9 % sizes, even in ln d.
+    const double lo = std::log(c.psd->quantile(0.001)), hi = std::log(c.psd->quantile(0.999));
+    for (int k = 0; k <= 199; ++k) {
+      const double d = std::exp(lo + (hi - lo) * k / 199.0);
+      std::snprintf(line, sizeof line, "psd,%s,,,,%.9g,,%.9g,,%s\n", c.name.c_str(), d * su.per_internal,
+                    c.psd->cdf(d), su.name.c_str());
+      t += line;
+    }
+  }
+  return t;
+}
+
 }  // namespace cli

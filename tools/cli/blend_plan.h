@@ -4,6 +4,7 @@
 #pragma once
 
 #include <set>
+#include <string>
 
 #include "io/scene_file.h"
 #include "sim/simulation.h"
@@ -19,5 +20,9 @@ BlendMembers blend_members(const fpk::Scene& sc);
 
 // listed_pairs: the neighbour list's pairs at a packed state (print_neighbours_and_memory's estimate).
 void print_blend_plan(const fpk::Scene& sc, const fpk::Simulation& sim, const Shown& u, double listed_pairs);
+
+// The plan as CSV (header: kind,component,class,d_lo,d_hi,d,bodies,share_asked,share_given,unit): a "class" row per
+// size class, and "psd" rows of each distribution's Q3 at 200 sizes (d in d, Q3 in share_asked) for plots.
+std::string blend_plan_csv(const fpk::Scene& sc, const Shown& u);
 
 }  // namespace cli

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "force/pair_kernel.h"
+#include "io/binary_file.h"
 #include "io/scene_file.h"
 #include "math/det_math.h"
 #include "model/sizes.h"
@@ -213,6 +214,12 @@ int cmd_check(const std::vector<std::string>& args) {
   print_cutoffs(sc, sim, u, blend);
   const double packed_pairs = print_neighbours_and_memory(sim);
   print_blend_plan(sc, sim, u, packed_pairs);
+  if (!opt.plan_csv.empty()) {
+    if (sc.components.empty()) throw UsageError("--plan-csv: scene " + opt.scene + " has no components (no blend to plan)");
+    fpk::write_text_atomically(opt.plan_csv, blend_plan_csv(sc, u));
+    std::printf("blend plan written to %s (plot: /usr/bin/python3 tools/plot/plot_blend.py %s)\n", opt.plan_csv.c_str(),
+                opt.plan_csv.c_str());
+  }
   print_fixed_point(sim, u);
   std::printf("time step: dt = %g %s; recommended %.4g %s (hardest pair at its contact length, omega dt = 0.1)%s\n",
               u.time(sc.params.dt), u.t.c_str(), u.time(sim.recommended_dt()), u.t.c_str(),

@@ -146,6 +146,7 @@ CheckOptions parse_check_options(const std::vector<std::string>& args) {
   while (a.next()) {
     const std::string n = a.name();
     if (n == "--threads") o.threads = threads(a);
+    else if (n == "--plan-csv") o.plan_csv = a.value("a file for the blend's plan");
     else if (a.is_option()) unknown(n);
     else take_scene(o.scene, n);
   }

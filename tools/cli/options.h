@@ -39,6 +39,7 @@ struct RunOptions {
 struct CheckOptions {
   std::string scene;
   int threads = 0;
+  std::string plan_csv;  // a blend's plan as CSV (blend_plan.h); empty: none
 };
 
 struct SweepOptions {

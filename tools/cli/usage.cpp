@@ -97,11 +97,15 @@ const char* const kCheckUsage =
     "Validates a scene file and prints what it implies, in the scene file's units: Barker-Henderson\n"
     "diameter of every sphere type (exact, and the paper's expansion), cube side and particle\n"
     "volume of every body template, p* <-> beta p with the size-volume convention, the cutoffs,\n"
-    "the neighbour-list size (pairs per sphere), a memory estimate and the fixed-point scale.\n"
+    "the neighbour-list size (pairs per sphere), a memory estimate and the fixed-point scale;\n"
+    "for a blend (component lines) the plan: per size class its sizes, bodies and volume shares\n"
+    "asked and given, the tails left out and why, the box the solids fill, a rough cost per step.\n"
     "Nothing is simulated. Exit status 0 when the scene is valid, otherwise 1 with the error.\n"
     "\n"
     "options:\n"
     "  --threads N              thread count to size the per-thread force buffers for\n"
+    "  --plan-csv FILE          a blend's plan as CSV: its classes and each distribution's Q3\n"
+    "                           curve (plot: /usr/bin/python3 tools/plot/plot_blend.py FILE)\n"
     "  -h, --help               this text\n";
 
 const char* const kValidateUsage =
