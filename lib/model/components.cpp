@@ -34,24 +34,20 @@ std::vector<double> volume_fractions(const BlendSpec& blend) {
   return phi;
 }
 
-// Number-mean of d^3 over a sample's bodies (0 for no body).
-double mean_d3(const SizeSample& s) {
-  double v = 0.0;
-  size_t n = 0;
-  for (const SizeClass& c : s.classes) {
-    v += static_cast<double>(c.count) * c.diameter * c.diameter * c.diameter;
-    n += c.count;
-  }
-  return n ? v / static_cast<double>(n) : 0.0;
-}
-
+// Sum of d^3 over a sample's bodies, and its number-mean (0 for no body).
 double sample_d3(const SizeSample& s) {
   double v = 0.0;
   for (const SizeClass& c : s.classes) v += static_cast<double>(c.count) * c.diameter * c.diameter * c.diameter;
   return v;
 }
 
-// Bodies per component: in proportion to phi_c / <d^3>_c, by largest remainders, at least one each.
+double mean_d3(const SizeSample& s) {
+  const size_t n = s.bodies();
+  return n ? sample_d3(s) / static_cast<double>(n) : 0.0;
+}
+
+// Bodies per component: in proportion to phi_c / <d^3>_c, by largest remainders (0 for a component too small
+// for one body, which the caller reports).
 std::vector<size_t> share_bodies(const std::vector<double>& phi, const std::vector<double>& d3, size_t total) {
   const size_t m = phi.size();
   std::vector<double> weight(m);
