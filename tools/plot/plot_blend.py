@@ -63,8 +63,8 @@ def main(argv):
             lo = next(q for d, q in c["psd"] if d >= float(c["classes"][0]["d_lo"])) if c["psd"] else 0.0
             hi = next((q for d, q in c["psd"] if d >= float(c["classes"][-1]["d_hi"])), 1.0)
             d, q = sampled_cdf(c["classes"])
-            ax.step(d, [100 * (lo + (hi - lo) * x) for x in q], where="post", color=line.get_color(), linestyle="--",
-                    label=f"{name}: sampled ({sum(int(r['bodies']) for r in c['classes'])} bodies)")
+            ax.semilogx(d, [100 * (lo + (hi - lo) * x) for x in q], "o--", markersize=3, color=line.get_color(),
+                        label=f"{name}: sampled, at the class edges ({sum(int(r['bodies']) for r in c['classes'])} bodies)")
         if results:
             xi = packing_fraction(results)
             if xi:
