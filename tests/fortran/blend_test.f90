@@ -13,6 +13,7 @@
 program blend_test
   use, intrinsic :: iso_c_binding, only: c_int, c_int32_t, c_int64_t, c_double, c_ptr, c_associated
   use fillerpack
+  use fpk_test_checks
   implicit none
 
   character(len=4096) :: scene_path
@@ -129,23 +130,5 @@ contains
     call check(nb == bodies, what // ": fpk_sim_counts disagrees with the classes")
   end subroutine check_sample
 
-  subroutine check_status(status, what)
-    integer(c_int), intent(in) :: status
-    character(len=*), intent(in) :: what
-    if (status /= FPK_OK) then
-      write (*, '(a)') "FAILED: " // what // " returned " // fpk_status_name(status) // ": " // &
-                       fpk_last_error_message()
-      error stop 1
-    end if
-  end subroutine check_status
-
-  subroutine check(cond, what)
-    logical, intent(in) :: cond
-    character(len=*), intent(in) :: what
-    if (.not. cond) then
-      write (*, '(a)') "FAILED: " // what
-      error stop 1
-    end if
-  end subroutine check
 
 end program blend_test

@@ -13,7 +13,7 @@
 ! Any failure ends with error stop (nonzero exit status).
 module host_test_support
   use, intrinsic :: iso_c_binding, only: c_int, c_int32_t, c_int64_t, c_ptr, c_associated, c_f_pointer
-  use fillerpack, only: FPK_OK, fpk_status_name, fpk_last_error_message
+  use fpk_test_checks
   implicit none
   private
   public :: progress_log, on_progress, check_status, check
@@ -44,24 +44,6 @@ contains
     seen%last_step = step
   end function on_progress
 
-  subroutine check_status(status, what)
-    integer(c_int), intent(in) :: status
-    character(len=*), intent(in) :: what
-    if (status /= FPK_OK) then
-      write (*, '(a)') "FAILED: " // what // " returned " // fpk_status_name(status) // ": " // &
-                       fpk_last_error_message()
-      error stop 1
-    end if
-  end subroutine check_status
-
-  subroutine check(cond, what)
-    logical, intent(in) :: cond
-    character(len=*), intent(in) :: what
-    if (.not. cond) then
-      write (*, '(a)') "FAILED: " // what
-      error stop 1
-    end if
-  end subroutine check
 
 end module host_test_support
 

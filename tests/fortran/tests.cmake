@@ -22,21 +22,27 @@ set_target_properties(fpk_fortran_bindings PROPERTIES Fortran_MODULE_DIRECTORY $
 target_include_directories(fpk_fortran_bindings PUBLIC ${FPK_FORTRAN_MODULE_DIR})
 target_link_libraries(fpk_fortran_bindings PUBLIC fillerpack)
 
+add_library(fpk_fortran_test_checks STATIC ${CMAKE_CURRENT_LIST_DIR}/test_checks.f90)
+set_target_properties(fpk_fortran_test_checks PROPERTIES
+                      Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fortran_modules/test_checks)
+target_include_directories(fpk_fortran_test_checks PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/fortran_modules/test_checks)
+target_link_libraries(fpk_fortran_test_checks PUBLIC fpk_fortran_bindings)
+
 add_executable(fpk_fortran_host ${CMAKE_CURRENT_LIST_DIR}/host_test.f90)
 set_target_properties(fpk_fortran_host PROPERTIES
                       Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fortran_modules/host_test
                       LINKER_LANGUAGE Fortran)
-target_link_libraries(fpk_fortran_host PRIVATE fpk_fortran_bindings)
+target_link_libraries(fpk_fortran_host PRIVATE fpk_fortran_test_checks)
 
 add_executable(fpk_fortran_blend ${CMAKE_CURRENT_LIST_DIR}/blend_test.f90)
 set_target_properties(fpk_fortran_blend PROPERTIES
                       Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fortran_modules/blend_test
                       LINKER_LANGUAGE Fortran)
-target_link_libraries(fpk_fortran_blend PRIVATE fpk_fortran_bindings)
+target_link_libraries(fpk_fortran_blend PRIVATE fpk_fortran_test_checks)
 
 # Standard Fortran 2008 only (gfortran); the project's -Wall -Wextra (-Werror) apply as to every language.
 if(CMAKE_Fortran_COMPILER_ID STREQUAL "GNU")
-  foreach(t fpk_fortran_bindings fpk_fortran_host fpk_fortran_blend)
+  foreach(t fpk_fortran_bindings fpk_fortran_test_checks fpk_fortran_host fpk_fortran_blend)
     target_compile_options(${t} PRIVATE $<$<COMPILE_LANGUAGE:Fortran>:-std=f2008 -pedantic>)
   endforeach()
 endif()

@@ -9,6 +9,7 @@
 #include "io/scene_file.h"
 #include "math/error.h"
 #include "sim/simulation.h"
+#include "support/scene_errors.h"
 
 namespace fpk {
 namespace {
@@ -17,20 +18,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 Scene parse(const std::string& text) { return parse_scene(text, "blend.scene"); }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 void expect_error(const std::string& text, const std::string& where, const std::string& what) {
-  const std::string e = error_of(text);
-  EXPECT_EQ(e.rfind(where, 0), 0u) << "message '" << e << "' should start with '" << where << "'";
-  EXPECT_NE(e.find(what), std::string::npos) << "message '" << e << "' should contain '" << what << "'";
-  EXPECT_EQ(e.find('\n'), std::string::npos) << "message '" << e << "' should be one line";
+  test::expect_scene_error(text, "blend.scene", where, what);
 }
 
 const std::string kHead = "sphere_type = A 1 1 1\nbodies = 2000\np_star = 1\n";  // lines 1-3

@@ -11,6 +11,7 @@
 #include "model/sizes.h"
 #include "sim/guards.h"
 #include "sim/simulation.h"
+#include "support/scene_errors.h"
 
 namespace fpk {
 namespace {
@@ -18,21 +19,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const double kD = 1.0555465648134660;  // BH diameter of sigma = eps = kT = 1, n = 12: Gamma(11/12)
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scene(text, "test.scene");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return test::scene_error(text, "test.scene"); }
 
-// The message must start with where ("test.scene:LINE: key 'KEY'") and contain what, on one line.
 void expect_error(const std::string& text, const std::string& where, const std::string& what) {
-  const std::string e = error_of(text);
-  EXPECT_EQ(e.rfind(where, 0), 0u) << "message '" << e << "' should start with '" << where << "'";
-  EXPECT_NE(e.find(what), std::string::npos) << "message '" << e << "' should contain '" << what << "'";
-  EXPECT_EQ(e.find('\n'), std::string::npos) << "message '" << e << "' should be one line";
+  test::expect_scene_error(text, "test.scene", where, what);
 }
 
 const std::string kBase = "sphere_type = s 1 1 1\nbody = sphere s 8\n";  // lines 1-2

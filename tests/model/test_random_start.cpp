@@ -11,6 +11,7 @@
 #include "model/random_start.h"
 #include "model/shapes.h"
 #include "model/sizes.h"
+#include "support/scene_errors.h"
 
 namespace fpk {
 namespace {
@@ -141,14 +142,7 @@ TEST(RandomStart, BadInputIsRejected) {
 
 Scene parse(const std::string& text) { return parse_scene(text, "r.scene"); }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return test::scene_error(text, "r.scene"); }
 
 TEST(RandomStartScene, DefaultPackingFractionAndCounts) {
   const Scene sc = parse("sphere_type = s 1 1 1\nbody = cube 3 hollow s 20\nbody = sphere s 30\nstart = random\n"
