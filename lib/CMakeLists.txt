@@ -8,7 +8,7 @@ add_library(fillerpack_core STATIC
   model/random_start.cpp model/recommended_dt.cpp model/reduced_pressure.cpp model/setup_builder.cpp
   model/components.cpp model/shapes.cpp model/size_classes.cpp model/size_distribution.cpp model/sizes.cpp model/union_volume.cpp
   neighbor/distance_kernels.cpp neighbor/distance_loops.cpp neighbor/scan_run_x86_v3.cpp
-  neighbor/scan_run_x86_v4.cpp neighbor/verlet_list.cpp
+  neighbor/scan_run_x86_v4.cpp neighbor/size_collections.cpp neighbor/verlet_list.cpp
   force/pair_forces.cpp force/pair_kernel.cpp force/pair_kernel_variant.cpp
   integrate/integrator.cpp integrate/point_kernels.cpp integrate/point_loops.cpp integrate/rigid_rotation.cpp
   analysis/cube_order.cpp analysis/demixing.cpp analysis/equilibration.cpp analysis/rdf.cpp

@@ -98,7 +98,7 @@ struct CellStencil {
   size_t cell = SIZE_MAX;
   SlotRun runs[27];
   size_t nruns = 0;
-  void set(const std::vector<uint32_t>& head, size_t c, int cells) {
+  void set(const uint32_t* head, size_t c, int cells) {
     cell = c;
     nruns = 0;
     const CellCoords at = cell_coords(c, cells);
@@ -147,12 +147,12 @@ std::vector<size_t> VerletList::count_per_type(const SphereCoords& s) const {
   return per_type;
 }
 
-// Size classes: when the list ranges of the type pairs present differ by more than 1.5x (a 6:1 mixture:
+// Size collections: when the list ranges of the type pairs present differ by more than 1.5x (a 6:1 mixture:
 // 2.4 against 13), a grid sized by the largest would give small spheres hundreds of candidates, or fall
-// back to all pairs. The grid is then sized by the smallest range, each type has its own cell lists, and a
-// pair of types is searched over its own stencil from the rarer type's side (few big spheres each look at a
-// wide stencil of small ones, instead of many small spheres at a wide stencil of mostly empty cells).
-double VerletList::size_class_range(const std::vector<size_t>& per_type) const {
+// back to all pairs. The types are then grouped into collections of ranges within 2x (size_collections.h),
+// each with a grid sized by its own largest range and capped, as the plain grid, near 2 cells per sphere per
+// side (a collection of a few big spheres has no grid at all: its spheres are one cell).
+bool VerletList::plan_collections(const std::vector<size_t>& per_type, double box, SizeCollections& col) const {
   double min_range = 0.0, max_range = 0.0;
   for (int a = 0; a < ntypes_; ++a)
     for (int b = 0; b < ntypes_; ++b) {
@@ -161,7 +161,23 @@ double VerletList::size_class_range(const std::vector<size_t>& per_type) const {
       min_range = min_range == 0.0 ? r : std::min(min_range, r);
       max_range = std::max(max_range, r);
     }
-  return ntypes_ > 1 && max_range > 1.5 * min_range ? min_range : 0.0;
+  if (ntypes_ == 1 || !(max_range > 1.5 * min_range)) return false;
+  col = group_by_range(list_cut2_, ntypes_, per_type);
+  if (col.size() < 2) return false;  // ranges within 2x: the plain grid, sized by the largest
+  col.side.resize(col.size());
+  col.cell_base.assign(col.size() + 1, 0);
+  for (size_t c = 0; c < col.size(); ++c) {
+    col.side[c] = cells_per_side(box, col.count[c], col.range[c]);
+    const size_t side = static_cast<size_t>(col.side[c]);
+    col.cell_base[c + 1] = col.cell_base[c] + (side == 0 ? 1 : side * side * side);
+  }
+  return true;
+}
+
+uint32_t VerletList::collection_cell(const SizeCollections& col, int t, double fx, double fy, double fz) {
+  const int c = col.of_type[t];
+  const int side = col.side[c];
+  return static_cast<uint32_t>(col.cell_base[c]) + (side == 0 ? 0u : cell_index(fx, fy, fz, side));
 }
 
 bool VerletList::slots_in_cell_order() const { return grid_.in_slot_order; }
@@ -234,13 +250,20 @@ void sort_by_cell(const std::vector<uint32_t>& cell_of, size_t ncell, std::vecto
 void VerletList::fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g,
                            ThreadPool* pool) const {
   const int cells = g.side;
-  const size_t ncell = static_cast<size_t>(cells) * cells * cells;
   g.cell_of.resize(n);
+  run_on_threads(pool, [&](int t) {
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
+    for (size_t i = lo; i < hi; ++i) g.cell_of[i] = cell_index(fx[i], fy[i], fz[i], cells);
+  });
+  index_grid(g, static_cast<size_t>(cells) * cells * cells, pool);
+}
+
+void VerletList::index_grid(CellGrid& g, size_t ncell, ThreadPool* pool) const {
+  const size_t n = g.cell_of.size();
   const int parts = pool ? pool->size() : 1;
   std::vector<char> ordered(parts, 1);
   run_on_threads(pool, [&](int t) {
     const auto [lo, hi] = slots_of_thread(pool, n, t);
-    for (size_t i = lo; i < hi; ++i) g.cell_of[i] = cell_index(fx[i], fy[i], fz[i], cells);
     bool in_order = true;  // written to the shared flags once: they share a cache line
     for (size_t i = lo + 1; i < hi && in_order; ++i) in_order = g.cell_of[i - 1] <= g.cell_of[i];
     ordered[t] = in_order;
@@ -276,8 +299,9 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
   cell_scratch_ = CellScratch();  // the rebuild that follows needs the memory
   const size_t n = s.count;
   const double inv_box = 1.0 / box;
-  const double class_range = size_class_range(count_per_type(s));
-  const int cells = std::max(1, cells_per_side(box, n, class_range > 0.0 ? class_range : max_cut_ + skin_));
+  SizeCollections col;
+  const bool by_collection = plan_collections(count_per_type(s), box, col);
+  const int cells = by_collection ? 0 : std::max(1, cells_per_side(box, n, max_cut_ + skin_));
   // The cells that build() will find (the same wrapping, the same rounding), computed a block at a time so
   // that no n-sized arrays of fractions are needed.
   std::vector<uint32_t> cell_of(n);
@@ -297,7 +321,8 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
           first_bad[t] = b + k;
           return;
         }
-        cell_of[b + k] = cell_index(fx[k], fy[k], fz[k], cells);
+        cell_of[b + k] = by_collection ? collection_cell(col, s.type[b + k], fx[k], fy[k], fz[k])
+                                       : cell_index(fx[k], fy[k], fz[k], cells);
       }
     }
   };
@@ -309,7 +334,7 @@ void VerletList::spatial_order(const SphereCoords& s, double box, std::vector<ui
       return;
     }
   std::vector<uint32_t> head;
-  sort_by_cell(cell_of, static_cast<size_t>(cells) * cells * cells, head, order, pool);
+  sort_by_cell(cell_of, by_collection ? col.cells() : static_cast<size_t>(cells) * cells * cells, head, order, pool);
 }
 
 void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
@@ -329,21 +354,20 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   stamp_ = ++last_stamp;
 
   const std::vector<size_t> per_type = count_per_type(s);
-  const double class_range = size_class_range(per_type);
-  const bool by_class = class_range > 0.0;
+  by_class_ = plan_collections(per_type, box, collections_);
   lay_out_pieces(n, pool);
   if (builds_ == 1) reserve_for_uniform_density(per_type, box);
-  grid_.side = cells_per_side(box, n, by_class ? class_range : max_cut_ + skin_);
-  grid_.in_slot_order = false;
-  if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_, pool);
-  const int cells = grid_.side;
-  by_class_ = by_class && cells > 0;
   cell_ordered_ = false;
   first_read_lead_ = 0;
+  grid_.in_slot_order = false;
   if (by_class_) {
-    build_by_class(s, box, pool, per_type);
+    build_by_collection(s, box, pool);
     return;
   }
+  collections_ = SizeCollections();
+  grid_.side = cells_per_side(box, n, max_cut_ + skin_);
+  if (grid_.side > 0) fill_grid(frac_x_.data(), frac_y_.data(), frac_z_.data(), n, grid_, pool);
+  const int cells = grid_.side;
 
   // When the slots are already in cell order (the simulation sorts them just before a build), every slot
   // of a lower cell is a lower slot, the cells of a z column are consecutive slots, and a candidate range
@@ -400,7 +424,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
     }
     // Cell order: the stencil is runs of slots, the same for every sphere of the cell (computed when the cell
     // changes: the divisions and wraps cost as much as a short scan), of which only slots > i count.
-    if (grid_.cell_of[i] != stencil.cell) stencil.set(grid_.head, grid_.cell_of[i], cells);
+    if (grid_.cell_of[i] != stencil.cell) stencil.set(grid_.head.data(), grid_.cell_of[i], cells);
     SlotRun runs[27];
     size_t nruns = 0, room = 8;
     for (size_t r = 0; r < stencil.nruns; ++r) {
@@ -469,66 +493,74 @@ void VerletList::join_parts(size_t n, const SphereCoords& s, bool degrees_bounde
                   "): the system is far too dense or the cutoff far too large");
 }
 
-void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* pool,
-                                const std::vector<size_t>& per_type) {
+void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPool* pool) {
   const size_t n = s.count;
-  const int cells = grid_.side, nt = ntypes_;
-  const size_t ncell = static_cast<size_t>(cells) * cells * cells;
-  // Cell lists per type: the slots of type t in cell c are type_sorted[t][type_head[t][c] .. [c + 1]).
-  std::vector<std::vector<uint32_t>> type_head(nt, std::vector<uint32_t>(ncell + 1, 0)), type_sorted(nt);
-  for (size_t i = 0; i < n; ++i) ++type_head[s.type[i]][grid_.cell_of[i] + 1];
-  for (int t = 0; t < nt; ++t) {
-    for (size_t c = 0; c < ncell; ++c) type_head[t][c + 1] += type_head[t][c];
-    type_sorted[t].resize(per_type[t]);
-  }
-  // With the slots in cell order (the simulation sorts them before a build), each type's list is in slot
-  // order too: a same-type candidate run is then cut to the slots above i before the scan, not after it (half
-  // the distances; index_in_type[i] is i's place in its type's list).
-  const bool slot_ordered = slots_in_cell_order();
-  std::vector<uint32_t> index_in_type(slot_ordered ? n : 0);
-  {
-    std::vector<std::vector<uint32_t>> fill(nt);
-    for (int t = 0; t < nt; ++t) fill[t].assign(type_head[t].begin(), type_head[t].end() - 1);
-    for (size_t k = 0; k < n; ++k) {  // grid_.sorted is in cell order: each type's list is too
-      const uint32_t i = grid_.sorted[k];
-      const uint32_t at = fill[s.type[i]][grid_.cell_of[i]]++;
-      type_sorted[s.type[i]][at] = i;
-      if (slot_ordered) index_in_type[i] = at;
-    }
-  }
-  // A pair of types a != b is listed from the type with fewer spheres (ties: the lower type); a pair of the
-  // same type under the lower slot. Every pair once.
-  auto searches = [&](int a, int b) {
-    if (a == b) return true;
-    return per_type[a] < per_type[b] || (per_type[a] == per_type[b] && a < b);
-  };
-  const double cell_side = box / cells, box2 = box * box;
-  std::vector<int> reach(nt * nt, 0);
-  for (int a = 0; a < nt; ++a)
-    for (int b = 0; b < nt; ++b)
-      reach[a * nt + b] = static_cast<int>(std::ceil(std::sqrt(list_cut2_[a * nt + b]) / cell_side));
-  // Each type's fractional positions and bodies, copied contiguously in the type's cell order: a z column of
-  // a type's cells is then one run of that array, which scan_runs() (the vectorised scan of the main build)
-  // takes whole; its indices are mapped back to slots through type_sorted.
+  const int nt = ntypes_;
+  const SizeCollections& col = collections_;
+  const int ncol = static_cast<int>(col.size());
   const double* fx = frac_x_.data();
   const double* fy = frac_y_.data();
   const double* fz = frac_z_.data();
-  std::vector<std::vector<double>> tfx(nt), tfy(nt), tfz(nt);
-  std::vector<std::vector<int32_t>> tbody(nt);
-  for (int t = 0; t < nt; ++t) {
-    const size_t m = type_sorted[t].size();
-    tfx[t].resize(m);
-    tfy[t].resize(m);
-    tfz[t].resize(m);
-    tbody[t].resize(m);
-    for (size_t k = 0; k < m; ++k) {
-      const uint32_t j = type_sorted[t][k];
-      tfx[t][k] = fx[j];
-      tfy[t][k] = fy[j];
-      tfz[t][k] = fz[j];
-      tbody[t][k] = s.body[j];
+  // One grid over all collections: a sphere's cell is its collection's first cell plus its cell in the
+  // collection's grid, so that in cell order (the simulation's slots after spatial_order()) each collection's
+  // spheres are a block of slots, themselves in the cell order of its own grid.
+  grid_.side = 0;
+  grid_.cell_of.resize(n);
+  run_on_threads(pool, [&](int t) {
+    const auto [lo, hi] = slots_of_thread(pool, n, t);
+    for (size_t i = lo; i < hi; ++i) grid_.cell_of[i] = collection_cell(col, s.type[i], fx[i], fy[i], fz[i]);
+  });
+  index_grid(grid_, col.cells(), pool);
+  const uint32_t* head = grid_.head.data();
+  // The scans read positions in cell order: the slots' own arrays when the slots are in cell order, else copies
+  // in that order (at[k] is then the slot at place k, place_of its inverse).
+  const bool slot_ordered = slots_in_cell_order();
+  std::vector<double> ox, oy, oz;
+  std::vector<int32_t> obody, otype;
+  std::vector<uint32_t> place_of;
+  const uint32_t* at = grid_.sorted.data();
+  if (!slot_ordered) {
+    ox.resize(n), oy.resize(n), oz.resize(n), obody.resize(n), otype.resize(n), place_of.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+      const uint32_t i = at[k];
+      ox[k] = fx[i], oy[k] = fy[i], oz[k] = fz[i], obody[k] = s.body[i], otype[k] = s.type[i];
+      place_of[i] = static_cast<uint32_t>(k);
     }
   }
+  const double* px = slot_ordered ? fx : ox.data();
+  const double* py = slot_ordered ? fy : oy.data();
+  const double* pz = slot_ordered ? fz : oz.data();
+  const int32_t* pbody = slot_ordered ? s.body : obody.data();
+  const int32_t* ptype = slot_ordered ? s.type : otype.data();
+
+  // A pair of collections c != d is searched from one side only, the side whose estimated cost is lower:
+  // spheres of c each walk the runs of d's cells within the pair's list range of their own cell and measure
+  // the candidates in them. Few big spheres over a wide stencil of small ones beats many small spheres over
+  // 27 mostly empty cells of big ones; between neighbouring collections of similar volume fractions the two
+  // are close. A run costs about as much as kRunCost distances (its set-up and the cells' heads).
+  constexpr double kRunCost = 8.0;
+  const double box2 = box * box;
+  std::vector<int> reach(static_cast<size_t>(ncol) * ncol, 0);
+  std::vector<char> searches(static_cast<size_t>(ncol) * ncol, 0);  // [c ncol + d]: c searches d's grid
+  auto spans_all = [&](int r, int d) { return col.side[d] == 0 || 2 * r + 1 >= col.side[d]; };
+  for (int c = 0; c < ncol; ++c)
+    for (int d = 0; d < ncol; ++d)
+      if (c != d && col.side[d] > 0)
+        reach[c * ncol + d] = static_cast<int>(std::ceil(collection_pair_range(col, list_cut2_, nt, c, d) * col.side[d] / box));
+  auto cost = [&](int c, int d) {
+    const int r = reach[c * ncol + d];
+    const double width = 2.0 * r + 1.0, side = col.side[d];
+    const bool all = spans_all(r, d);
+    const double runs = all ? 1.0 : width * width, reached = all ? 1.0 : width * width * width / (side * side * side);
+    return static_cast<double>(col.count[c]) * (kRunCost * runs + reached * static_cast<double>(col.count[d]));
+  };
+  for (int c = 0; c < ncol; ++c)
+    for (int d = c + 1; d < ncol; ++d) {
+      const bool from_c = cost(c, d) <= cost(d, c);
+      searches[c * ncol + d] = from_c;
+      searches[d * ncol + c] = !from_c;
+    }
+
   size_pieces(n);
   offsets_.assign(n + 1, 0);
   for_each_piece_on_threads(pool, pieces_.size(), [&](size_t p) {
@@ -536,64 +568,78 @@ void VerletList::build_by_class(const SphereCoords& s, double box, ThreadPool* p
     size_t used = 0;
     constexpr size_t kRuns = 64;
     SlotRun runs[kRuns];
+    CellStencil stencil;
     for (size_t i = piece_first_[p]; i < piece_first_[p + 1]; ++i) {
       const int a = s.type[i];
-      const int32_t bi = s.body[i];
-      const CellCoords at = cell_coords(grid_.cell_of[i], cells);
-      const int cx = at.x, cy = at.y, cz = at.z;
-      for (int b = 0; b < nt; ++b) {
-        if (per_type[b] == 0 || !searches(a, b)) continue;
-        const double cut2 = list_cut2_[a * nt + b];
-        const RunScan run{tfx[b].data(), tfy[b].data(), tfz[b].data(), tbody[b].data(), nullptr, &cut2,
-                          fx[i], fy[i], fz[i], box2, bi};
-        const std::vector<uint32_t>& head = type_head[b];
-        const uint32_t* slot_of_index = type_sorted[b].data();
-        size_t nruns = 0, room = 8;
-        const size_t first_index = a == b && slot_ordered ? size_t{index_in_type[i]} + 1 : 0;
-        // Scans the runs collected so far and maps their indices to slots (only j > i within one type).
-        auto flush = [&] {
-          if (nruns == 0) return;
-          ensure_room(out, used + room);
-          uint32_t* o = out.data() + used;
-          const size_t m = scan_runs(run, runs, nruns, o);
+      const int c = col.of_type[a];
+      const size_t place = slot_ordered ? i : place_of[i];
+      const RunScan scan{px, py, pz, pbody, ptype, &list_cut2_[static_cast<size_t>(a) * nt], fx[i], fy[i], fz[i], box2, s.body[i]};
+      size_t nruns = 0, room = 8;
+      // Scans the runs collected so far; places become slots, and within i's own collection only slots > i
+      // stay (in cell order the runs already start past i).
+      auto flush = [&](bool own) {
+        if (nruns == 0) return;
+        ensure_room(out, used + room);
+        uint32_t* o = out.data() + used;
+        const size_t m = scan_runs(scan, runs, nruns, o);
+        if (slot_ordered) {
+          used += m;
+        } else {
           size_t kept = 0;
           for (size_t q = 0; q < m; ++q) {
-            const uint32_t j = slot_of_index[o[q]];
+            const uint32_t j = at[o[q]];
             o[kept] = j;
-            kept += a != b || j > i;
+            kept += !own || j > i;
           }
           used += kept;
-          nruns = 0;
-          room = 8;
-        };
-        auto add_run = [&](size_t k0, size_t k1) {
-          k0 = std::max(k0, first_index);
-          if (k1 <= k0) return;
-          if (nruns == kRuns) flush();
-          runs[nruns++] = SlotRun{k0, k1};
-          room += k1 - k0;
-        };
-        // Where the stencil would cover the box (2 reach + 1 >= cells), every cell is visited once instead (a
-        // wider stencil would visit a cell twice): whole columns.
-        const int r = reach[a * nt + b];
-        const bool all = 2 * r + 1 >= cells;
-        const int from = all ? 0 : -r, to = all ? cells - 1 : r;
-        for (int ox = from; ox <= to; ++ox)
-          for (int oy = from; oy <= to; ++oy) {
-            const int nx = all ? ox : (cx + ox + cells) % cells, ny = all ? oy : (cy + oy + cells) % cells;
-            const size_t column = (static_cast<size_t>(nx) * cells + ny) * cells;
-            if (all) {
-              add_run(head[column], head[column + cells]);
-            } else if (cz - r >= 0 && cz + r < cells) {  // the column's cells cz - r .. cz + r are one run
-              add_run(head[column + cz - r], head[column + cz + r + 1]);
-            } else {
-              for (int oz = -r; oz <= r; ++oz) {
-                const size_t c = column + (cz + oz + cells) % cells;
-                add_run(head[c], head[c + 1]);
+        }
+        nruns = 0;
+        room = 8;
+      };
+      auto add_run = [&](size_t k0, size_t k1, bool image, bool own) {
+        if (own && slot_ordered) k0 = std::max(k0, place + 1);
+        if (k1 <= k0) return;
+        if (nruns == kRuns) flush(own);
+        runs[nruns++] = SlotRun{k0, k1, image};
+        room += k1 - k0;
+      };
+      // Its own collection: the 27 cells around its cell (cells at least the collection's range wide).
+      const size_t base_c = col.cell_base[c];
+      if (col.side[c] == 0) {
+        add_run(head[base_c], head[base_c + 1], true, true);
+      } else {
+        const size_t cell = grid_.cell_of[i];
+        if (cell != stencil.cell) {
+          stencil.set(head + base_c, cell - base_c, col.side[c]);
+          stencil.cell = cell;
+        }
+        for (size_t r = 0; r < stencil.nruns; ++r) add_run(stencil.runs[r].lo, stencil.runs[r].hi, stencil.runs[r].image, true);
+      }
+      flush(true);
+      // The collections it searches: the columns of their cells within reach of its position.
+      for (int d = 0; d < ncol; ++d) {
+        if (d == c || !searches[c * ncol + d]) continue;
+        const size_t base = col.cell_base[d];
+        const int r = reach[c * ncol + d], cells = col.side[d];
+        if (spans_all(r, d)) {
+          add_run(head[base], head[col.cell_base[d + 1]], true, false);
+        } else {
+          const CellCoords where = cell_coords(cell_index(fx[i], fy[i], fz[i], cells), cells);
+          for (int dx = -r; dx <= r; ++dx)
+            for (int dy = -r; dy <= r; ++dy) {
+              const int nx = (where.x + dx + cells) % cells, ny = (where.y + dy + cells) % cells;
+              const size_t column = base + (static_cast<size_t>(nx) * cells + ny) * cells;
+              if (where.z - r >= 0 && where.z + r < cells) {  // the column's cells z - r .. z + r are one run
+                add_run(head[column + where.z - r], head[column + where.z + r + 1], true, false);
+              } else {
+                for (int dz = -r; dz <= r; ++dz) {
+                  const size_t k = column + (where.z + dz + cells) % cells;
+                  add_run(head[k], head[k + 1], true, false);
+                }
               }
             }
-          }
-        flush();
+        }
+        flush(false);
       }
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global in join_parts
     }

@@ -24,6 +24,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "neighbor/size_collections.h"
+
 namespace fpk {
 
 struct SphereCoords {
@@ -50,10 +52,10 @@ class VerletList {
   bool needs_rebuild(const SphereCoords& s, double box, ThreadPool* pool = nullptr) const;
 
   // Pairs (i, neighbours[k]) for k in [offsets[i], offsets[i+1]), each pair once: neighbours[k] > i, except
-  // with size classes (a large size ratio, see build()), where a pair of different types is listed under
-  // the sphere of the rarer type.
+  // with size collections (a large size ratio, see size_collections.h), where a pair of spheres of two
+  // collections is listed under the sphere of the collection that searches the other's grid.
   const std::vector<uint32_t>& offsets() const { return offsets_; }
-  // True when every pair is listed under its lower slot (no size classes at the last build): then the pairs of
+  // True when every pair is listed under its lower slot (no size collections at the last build): then the pairs of
   // spheres i >= s only touch slots >= s.
   bool lower_slot_first() const { return !by_class_; }
   // The list stays in the pieces that its building threads wrote, several per thread (joining them into one
@@ -102,9 +104,12 @@ class VerletList {
   std::vector<size_t> count_per_type(const SphereCoords& s) const;
   // The grid's cell order is the slots' own (the simulation sorted them with spatial_order()).
   bool slots_in_cell_order() const;
-  // The smallest list range when the scene's ranges call for size classes, else 0.
-  double size_class_range(const std::vector<size_t>& per_type) const;
-  void build_by_class(const SphereCoords& s, double box, ThreadPool* pool, const std::vector<size_t>& per_type);
+  // Whether the list ranges of the type pairs present differ by more than 1.5x and group into two or more size
+  // collections; then col holds them with their grids for this box.
+  bool plan_collections(const std::vector<size_t>& per_type, double box, SizeCollections& col) const;
+  // The global cell (size_collections.h) of a sphere of type t at wrapped fractional position (fx, fy, fz).
+  static uint32_t collection_cell(const SizeCollections& col, int t, double fx, double fy, double fz);
+  void build_by_collection(const SphereCoords& s, double box, ThreadPool* pool);
   // Makes the pieces' offsets global; checks every sphere's neighbour count unless degrees_bounded.
   void join_parts(size_t n, const SphereCoords& s, bool degrees_bounded, ThreadPool* pool);
   // The pieces' slots for n spheres on the pool's threads: an even split into a few dozen per thread.
@@ -112,6 +117,8 @@ class VerletList {
   void reserve_for_uniform_density(const std::vector<size_t>& per_type, double box);
   void size_pieces(size_t n);
   void fill_grid(const double* fx, const double* fy, const double* fz, size_t n, CellGrid& g, ThreadPool* pool) const;
+  // Heads and order of a grid whose cell_of is filled, over ncell cells.
+  void index_grid(CellGrid& g, size_t ncell, ThreadPool* pool) const;
   bool needs_rebuild_by_cells(const SphereCoords& s, double box, double allowed, double next_allowed,
                               ThreadPool* pool) const;
   // needs_rebuild_by_cells' per-cell arrays, kept from one call to the next until the list is rebuilt: at 10^6
@@ -129,7 +136,8 @@ class VerletList {
   CellGrid grid_;
   std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;
-  bool by_class_ = false;  // the last build listed pairs by size class
+  bool by_class_ = false;  // the last build listed pairs by size collection
+  SizeCollections collections_;  // the last build's, when by_class_
   bool cell_ordered_ = false;
   size_t first_read_lead_ = 0;  // the slots were in grid_ cell order at the last build: cell c's are head[c] ..
   uint64_t builds_ = 0;
