@@ -533,33 +533,50 @@ void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPo
   const int32_t* pbody = slot_ordered ? s.body : obody.data();
   const int32_t* ptype = slot_ordered ? s.type : otype.data();
 
-  // A pair of collections c != d is searched from one side only, the side whose estimated cost is lower:
-  // spheres of c each walk the runs of d's cells within the pair's list range of their own cell and measure
-  // the candidates in them. Few big spheres over a wide stencil of small ones beats many small spheres over
-  // 27 mostly empty cells of big ones; between neighbouring collections of similar volume fractions the two
-  // are close. A run costs about as much as kRunCost distances (its set-up and the cells' heads).
-  constexpr double kRunCost = 8.0;
+  // Sphere i of type a looks for neighbours in collection d within type_range[a ncol + d], the largest list
+  // range of a with d's types, over the columns of d's cells that come that close to i's position (not its
+  // cell's): a ball of 1.44 cells (a 9.6 sphere's range among 4.5 ones, in their grid of 10.5 cells) then
+  // meets ~40 cells instead of the 125 of the cube around its cell.
   const double box2 = box * box;
-  std::vector<int> reach(static_cast<size_t>(ncol) * ncol, 0);
-  std::vector<char> searches(static_cast<size_t>(ncol) * ncol, 0);  // [c ncol + d]: c searches d's grid
-  auto spans_all = [&](int r, int d) { return col.side[d] == 0 || 2 * r + 1 >= col.side[d]; };
-  for (int c = 0; c < ncol; ++c)
-    for (int d = 0; d < ncol; ++d)
-      if (c != d && col.side[d] > 0)
-        reach[c * ncol + d] = static_cast<int>(std::ceil(collection_pair_range(col, list_cut2_, nt, c, d) * col.side[d] / box));
-  auto cost = [&](int c, int d) {
-    const int r = reach[c * ncol + d];
-    const double width = 2.0 * r + 1.0, side = col.side[d];
-    const bool all = spans_all(r, d);
-    const double runs = all ? 1.0 : width * width, reached = all ? 1.0 : width * width * width / (side * side * side);
-    return static_cast<double>(col.count[c]) * (kRunCost * runs + reached * static_cast<double>(col.count[d]));
+  std::vector<double> type_range(static_cast<size_t>(nt) * ncol, 0.0);
+  for (int a = 0; a < nt; ++a)
+    for (int b = 0; b < nt; ++b)
+      if (col.of_type[a] >= 0 && col.of_type[b] >= 0) {
+        double& r = type_range[static_cast<size_t>(a) * ncol + col.of_type[b]];
+        r = std::max(r, std::sqrt(list_cut2_[static_cast<size_t>(a) * nt + b]));
+      }
+  // Within range of all of d's cells: its spheres are one run.
+  auto spans_all = [&](double range, int d) {
+    return col.side[d] == 0 || 2.0 * std::ceil(range * col.side[d] / box) + 1.0 >= col.side[d];
   };
-  for (int c = 0; c < ncol; ++c)
+  // A pair of collections c != d is searched from one side only, the side whose estimated cost is lower:
+  // spheres of c each walk the runs of d's cells near them and measure the candidates in them. Few big
+  // spheres over many cells of small ones beats many small spheres over mostly empty cells of big ones;
+  // between neighbouring collections of similar volume fractions the two are close. A run costs about as much
+  // as kRunCost distances (its set-up and the cells' heads).
+  constexpr double kRunCost = 8.0;
+  // In its own collection a sphere whose range is most of a cell scans the 27 cells around its cell, whose runs
+  // are the same for all spheres of the cell: the walk over the columns near its position would skip few of
+  // them, and cost more than the scans it saves (binary10to1's small spheres: neighbour search 40% slower).
+  constexpr double kFullStencilReach = 0.75;
+  auto cost = [&](int c, int d) {
+    const double range = collection_pair_range(col, list_cut2_, nt, c, d);
+    const double side = col.side[d];
+    if (spans_all(range, d)) return static_cast<double>(col.count[c]) * (kRunCost + static_cast<double>(col.count[d]));
+    const double reach = range * side / box + 0.6;  // cells met by a ball, about those within this of its centre
+    const double runs = 3.14159 * reach * reach, cells = 4.18879 * reach * reach * reach;
+    return static_cast<double>(col.count[c]) *
+           (kRunCost * runs + cells / (side * side * side) * static_cast<double>(col.count[d]));
+  };
+  std::vector<char> searches(static_cast<size_t>(ncol) * ncol, 0);  // [c ncol + d]: c's spheres search d's cells
+  for (int c = 0; c < ncol; ++c) {
+    searches[c * ncol + c] = 1;
     for (int d = c + 1; d < ncol; ++d) {
       const bool from_c = cost(c, d) <= cost(d, c);
       searches[c * ncol + d] = from_c;
       searches[d * ncol + c] = !from_c;
     }
+  }
 
   size_pieces(n);
   offsets_.assign(n + 1, 0);
@@ -603,43 +620,63 @@ void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPo
         runs[nruns++] = SlotRun{k0, k1, image};
         room += k1 - k0;
       };
-      // Its own collection: the 27 cells around its cell (cells at least the collection's range wide).
-      const size_t base_c = col.cell_base[c];
-      if (col.side[c] == 0) {
-        add_run(head[base_c], head[base_c + 1], true, true);
-      } else {
-        const size_t cell = grid_.cell_of[i];
-        if (cell != stencil.cell) {
-          stencil.set(head + base_c, cell - base_c, col.side[c]);
-          stencil.cell = cell;
-        }
-        for (size_t r = 0; r < stencil.nruns; ++r) add_run(stencil.runs[r].lo, stencil.runs[r].hi, stencil.runs[r].image, true);
-      }
-      flush(true);
-      // The collections it searches: the columns of their cells within reach of its position.
+      // Its own collection (only slots above i), then those it searches.
       for (int d = 0; d < ncol; ++d) {
-        if (d == c || !searches[c * ncol + d]) continue;
+        if (!searches[c * ncol + d]) continue;
+        const bool own = d == c;
         const size_t base = col.cell_base[d];
-        const int r = reach[c * ncol + d], cells = col.side[d];
-        if (spans_all(r, d)) {
-          add_run(head[base], head[col.cell_base[d + 1]], true, false);
-        } else {
-          const CellCoords where = cell_coords(cell_index(fx[i], fy[i], fz[i], cells), cells);
-          for (int dx = -r; dx <= r; ++dx)
-            for (int dy = -r; dy <= r; ++dy) {
-              const int nx = (where.x + dx + cells) % cells, ny = (where.y + dy + cells) % cells;
-              const size_t column = base + (static_cast<size_t>(nx) * cells + ny) * cells;
-              if (where.z - r >= 0 && where.z + r < cells) {  // the column's cells z - r .. z + r are one run
-                add_run(head[column + where.z - r], head[column + where.z + r + 1], true, false);
-              } else {
-                for (int dz = -r; dz <= r; ++dz) {
-                  const size_t k = column + (where.z + dz + cells) % cells;
-                  add_run(head[k], head[k + 1], true, false);
-                }
+        const double range = type_range[static_cast<size_t>(a) * ncol + d];
+        if (spans_all(range, d)) {
+          add_run(head[base], head[col.cell_base[d + 1]], true, own);
+          flush(own);
+          continue;
+        }
+        const int cells = col.side[d];
+        const double reach = range * cells / box;
+        if (own && reach > kFullStencilReach) {  // the 27 cells around its cell, as the plain grid's
+          const size_t cell = grid_.cell_of[i];
+          if (cell != stencil.cell) {
+            stencil.set(head + base, cell - base, cells);
+            stencil.cell = cell;
+          }
+          for (size_t q = 0; q < stencil.nruns; ++q) add_run(stencil.runs[q].lo, stencil.runs[q].hi, stencil.runs[q].image, true);
+          flush(true);
+          continue;
+        }
+        // In d's cell units: i's position u, its cell k = floor(u), and the reach R. Along an axis, the cells
+        // at offset o > 0 start o - (u - k) away, those at o < 0 end -o - 1 + (u - k) away.
+        const double to_cells = cells, reach2 = reach * reach;
+        const int r = static_cast<int>(std::ceil(reach));
+        const double ux = fx[i] * to_cells, uy = fy[i] * to_cells, uz = fz[i] * to_cells;
+        const int kx = std::min(static_cast<int>(ux), cells - 1), ky = std::min(static_cast<int>(uy), cells - 1),
+                  kz = std::min(static_cast<int>(uz), cells - 1);
+        const double px_in = ux - kx, py_in = uy - ky, pz_in = uz - kz;
+        auto gap = [](int o, double in) { return o > 0 ? o - in : o < 0 ? -o - 1 + in : 0.0; };
+        // A run needs no periodic images when its cells do not wrap and span less than 0.4 of the box.
+        const bool near = 5 * (r + 1) <= 2 * cells;
+        for (int ox = -r; ox <= r; ++ox) {
+          const double gx = gap(ox, px_in), gx2 = gx * gx;
+          if (gx2 >= reach2) continue;
+          for (int oy = -r; oy <= r; ++oy) {
+            const double gy = gap(oy, py_in), rest = reach2 - gx2 - gy * gy;
+            if (rest <= 0.0) continue;
+            const double z_reach = std::sqrt(rest);
+            const int z_hi = std::min(r, static_cast<int>(pz_in + z_reach)), z_lo = -std::min(r, static_cast<int>(1.0 - pz_in + z_reach));
+            const int nx = kx + ox, ny = ky + oy;
+            const bool column_wraps = nx < 0 || nx >= cells || ny < 0 || ny >= cells;
+            const size_t column = base + (static_cast<size_t>((nx + cells) % cells) * cells + (ny + cells) % cells) * cells;
+            if (kz + z_lo >= 0 && kz + z_hi < cells) {  // the column's cells kz + z_lo .. kz + z_hi are one run
+              add_run(head[column + kz + z_lo], head[column + kz + z_hi + 1], column_wraps || !near, own);
+            } else {
+              for (int oz = z_lo; oz <= z_hi; ++oz) {
+                const int nz = kz + oz;
+                const size_t k = column + (nz + cells) % cells;
+                add_run(head[k], head[k + 1], true, own);
               }
             }
+          }
         }
-        flush(false);
+        flush(own);
       }
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global in join_parts
     }
