@@ -633,7 +633,7 @@ void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPo
         }
         const int cells = col.side[d];
         const double reach = range * cells / box;
-        if (own && reach > kFullStencilReach) {  // the 27 cells around its cell, as the plain grid's
+        if (own && reach > kFullStencilReach && reach <= 1.0) {  // the 27 cells around its cell, as the plain grid's
           const size_t cell = grid_.cell_of[i];
           if (cell != stencil.cell) {
             stencil.set(head + base, cell - base, cells);
