@@ -72,6 +72,7 @@ cubes125                3000 20000          500 500
 cubes1000_spheres1000   3000 1200           200 50
 binary6to1              500 800             0 20
 binary6to1_global       0 80                -  -
+binary10to1             500 1000            50 100
 "
 
 # plan_of NAME quick|full -> "WARMUP STEPS", or "-" if the scene is skipped in that mode.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # LAMMPS side by side: the three speed rows of the LAMMPS peer's 'run_all.sh C' stage (4000 and 32000 soft
 # spheres at p* = 1, 125 rigid 26-sphere cubes at p* = 20; 1 and 2 MPI ranks) against fillerpack_bench on
-# the matching scenes (tools/bench/scenes/spheres4000, spheres32000, cubes125; 1 and 2 threads).
+# the matching scenes (tools/bench/scenes/spheres4000, spheres32000, cubes125; 1 and 2 threads), and the
+# 10:1 binary mixture of tools/bench/peer_decks/in.binary10to1 (neighbor multi) against binary10to1.scene.
 #
 # Usage: tools/bench/side_by_side.sh --lammps-peer DIR [--out DIR] [--build DIR] [--repeat N] [--quick]
 #   --lammps-peer DIR  the peer deck folder (README.md, run_all.sh, in.spheres, in.cubes, src/), or
@@ -12,14 +13,15 @@
 #                      scene right after it, so that a machine whose speed drifts slows both alike; the table
 #                      keeps the best round of each side (the least disturbed) and the CSV every round
 #   --quick            a tenth of the steps on both sides: checks the plumbing, measures nothing
+#   --only SCENE       only this row (spheres4000, spheres32000, cubes125 or binary10to1)
 # Needs the Debian packages lammps and liblammps-dev (apt-get install -y lammps liblammps-dev).
 # One round takes about 7 minutes for LAMMPS plus 2 for fillerpack; run it on an otherwise idle machine.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/bench_common.sh"
 
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
 
-peer="${FPK_LAMMPS_PEER:-}" out="" build="" quick=0 repeat=1
+peer="${FPK_LAMMPS_PEER:-}" out="" build="" quick=0 repeat=1 only=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --lammps-peer) [ $# -ge 2 ] || die "--lammps-peer needs a directory"; peer="$2"; shift ;;
@@ -28,6 +30,7 @@ while [ $# -gt 0 ]; do
     --repeat) [ $# -ge 2 ] || die "--repeat needs a count"; repeat="$2"; shift
       [[ "$repeat" =~ ^[1-9][0-9]*$ ]] || die "--repeat: '$repeat' is not a positive whole number" ;;
     --quick) quick=1 ;;
+    --only) [ $# -ge 2 ] || die "--only needs a scene"; only="$2"; shift ;;
     -h|--help) usage; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
   esac
@@ -52,6 +55,7 @@ mkdir -p "$out"
 work=$(mktemp -d -t fpk-lammps-peer.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cp -r "$peer/." "$work/"
+cp -r "$FPK_BENCH_DIR/peer_decks/." "$work/"  # decks of rows the peer folder does not have
 chmod -R u+w "$work"
 rm -rf "$work/runs" "$work/build"
 
@@ -74,6 +78,8 @@ lammps_vars() {  # RUN -> the deck and its -var arguments
     C_spheres4000:1) echo "in.spheres -var pstar 1 -var ncell 10 -var nequil 1000 -var nprod 2500 -var nthermo 100 -var seed 4001" ;;
     C_spheres32000:1) echo "in.spheres -var pstar 1 -var ncell 20 -var nequil 600 -var nprod 300 -var nthermo 50 -var seed 4002" ;;
     C_cubes:1) echo "in.cubes -var pstar 20 -var nequil 2000 -var nprod 3000 -var nthermo 100 -var seed 4003" ;;
+    C_binary10to1:0) echo "in.binary10to1 -var nequil 2000 -var nprod 2000 -var nthermo 100 -var seed 4010" ;;
+    C_binary10to1:1) echo "in.binary10to1 -var nequil 200 -var nprod 200 -var nthermo 20 -var seed 4010" ;;
   esac
 }
 run_lammps() {  # RUN NP LOG
@@ -102,8 +108,9 @@ header="round,scene,lammps_run,parallel,spheres,lammps_steps,lammps_loop_s,lammp
 echo "$header" > "$rounds"
 mkdir -p "$work/runs"
 for round in $(seq 1 "$repeat"); do
-  for pair in spheres4000:C_spheres4000 spheres32000:C_spheres32000 cubes125:C_cubes; do
+  for pair in spheres4000:C_spheres4000 spheres32000:C_spheres32000 cubes125:C_cubes binary10to1:C_binary10to1; do
     scene=${pair%%:*} run=${pair#*:}
+    [ -z "$only" ] || [ "$only" = "$scene" ] || continue
     read -r warmup steps <<< "$(plan_of "$scene" "$mode")"
     for np in 1 2; do
       log="runs/${run}_np${np}_round$round.log"
