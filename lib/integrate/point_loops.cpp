@@ -77,7 +77,10 @@ inline bool kick_drift_all(const PointArrays& a, double kick, double grow, doubl
       a.x[j] = wrap(a.x[j]);
       a.y[j] = wrap(a.y[j]);
       a.z[j] = wrap(a.z[j]);
-      for (const double v : {a.x[j], a.y[j], a.z[j], a.px[j], a.py[j], a.pz[j]}) finite = finite && std::isfinite(v);
+      // Six tests written out: a std::initializer_list here would emit its (weak, inline) members into this
+      // per-ISA object (lib/platform/isa_variant.h; CTest isa_variants_share_no_symbols, in a Debug build).
+      finite = finite && std::isfinite(a.x[j]) && std::isfinite(a.y[j]) && std::isfinite(a.z[j]) &&
+               std::isfinite(a.px[j]) && std::isfinite(a.py[j]) && std::isfinite(a.pz[j]);
     }
   }
   return finite;

@@ -180,7 +180,7 @@ SuiteResult run_suite(const SuiteOptions& o) {
     // The log-normal's finest class is about the unit sphere (sigma 1), so dt = 0.005 holds for all of it (every
     // sphere has mass 1: masses change no equilibrium average, and the coarse classes then move no slower).
     const double sigma_ln = 0.3, median = 2.0 * d;
-    const SizeSample sample = sample_size_classes(SizeDistribution::log_normal(median, std::exp(sigma_ln)),
+    const SizeSample sample = sample_size_classes(SizeDistribution::log_normal(median, det_exp(sigma_ln)),
                                                   static_cast<size_t>(z.poly_bodies));
     std::vector<FluidComponent> log_normal;
     for (const SizeClass& c : sample.classes)

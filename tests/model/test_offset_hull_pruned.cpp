@@ -3,7 +3,6 @@
 // the large round clusters it was written for.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -70,14 +69,14 @@ TEST(OffsetHullPruned, EqualsTheReferenceOnManyShapes) {
   expect_same(random_box(300, 17, 5, 5, 5), few, "a few big spheres");
 }
 
-TEST(OffsetHullPruned, LargeRoundClusterIsFast) {
-  // 3000 points on a sphere (6000 facets): 6 s CPU by the reference (0.64 s at 1000), about 0.03 s pruned.
+// Its time is a benchmark's question (tools/bench/kernels.cpp, BM_OffsetHullRoundCluster: 0.12 s pruned on a
+// loaded AMD EPYC, 2026-12-22, against about 6 s by the reference), not a unit test's: a wall-clock bound
+// fails on a loaded machine (32 s in a Debug build beside other jobs).
+TEST(OffsetHullPruned, LargeRoundClusterHoldsTheSphereOfItsCentres) {
   const std::vector<Vec3> p = fibonacci_sphere(3000, 10, 10, 10);
-  const auto t0 = std::chrono::steady_clock::now();
   const double v = offset_hull_volume(p, 0.5);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_GT(v, 4.0 / 3.0 * 3.14159265 * 10.0 * 10.0 * 10.0);  // more than the sphere of the centres
-  EXPECT_LT(secs, 3.0) << "the pruned offset-hull volume took " << secs << " s for 3000 points";
+  EXPECT_GT(v, 4.0 / 3.0 * 3.14159265 * 10.0 * 10.0 * 10.0);      // more than the sphere of the centres
+  EXPECT_LT(v, 4.0 / 3.0 * 3.14159265 * 10.5 * 10.5 * 10.5);      // less than the sphere around the offset
 }
 
 }  // namespace

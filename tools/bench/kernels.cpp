@@ -2,6 +2,7 @@
 //   BM_VerletListBuild  one Verlet-list build of spheres in cell order (fpk::VerletList::build, no thread pool)
 //   BM_PairForces       the pair loop of a step, timed by Simulation::phase_times().pair
 //   BM_Step             one whole Simulation::step
+//   BM_OffsetHullRoundCluster  the offset-hull particle volume of a 3000-sphere round cluster (set-up cost)
 // items/s is sphere-steps/s (for the list build: spheres listed per second). The pair loop is timed through
 // the public Simulation API rather than by calling fpk::PairForces::compute directly, so the kernels keep
 // compiling while the engine's internals change; the list build uses only VerletList's public interface.
@@ -11,7 +12,11 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+
 #include "io/scene_file.h"
+#include "math/det_math.h"
+#include "model/convex_hull.h"
 #include "neighbor/verlet_list.h"
 #include "sim/simulation.h"
 
@@ -110,8 +115,21 @@ void BM_Step(benchmark::State& state) {
   state.SetLabel("items/s = sphere-steps/s");
 }
 
+// 3000 points on a sphere of radius 10 (6000 hull facets), spheres of radius 0.5: the pruned half-space
+// intersection (model/convex_hull.h) against the O(F^2) reference's 6 s.
+void BM_OffsetHullRoundCluster(benchmark::State& state) {
+  std::vector<fpk::Vec3> p;
+  const double ga = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < 3000; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / 3000, r = std::sqrt(1.0 - z * z);
+    p.emplace_back(10 * r * fpk::det_cos(ga * i), 10 * r * fpk::det_sin(ga * i), 10 * z);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(fpk::offset_hull_volume(p, 0.5));
+}
+
 }  // namespace
 
+BENCHMARK(BM_OffsetHullRoundCluster)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VerletListBuild)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PairForces)->ArgName("threads")->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Step)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);

@@ -119,9 +119,9 @@ std::string blend_plan_csv(const fpk::Scene& sc, const Shown& u) {
       t += line;
     }
     // The distribution between its 0.1 % and 99.9 % sizes, even in ln d.
-    const double lo = std::log(c.psd->quantile(0.001)), hi = std::log(c.psd->quantile(0.999));
+    const double lo = fpk::det_log(c.psd->quantile(0.001)), hi = fpk::det_log(c.psd->quantile(0.999));
     for (int k = 0; k <= 199; ++k) {
-      const double d = std::exp(lo + (hi - lo) * k / 199.0);
+      const double d = fpk::det_exp(lo + (hi - lo) * k / 199.0);
       std::snprintf(line, sizeof line, "psd,%s,,,,%.9g,,%.9g,,%s\n", c.name.c_str(), d * su.per_internal,
                     c.psd->cdf(d), su.name.c_str());
       t += line;

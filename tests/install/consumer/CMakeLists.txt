@@ -2,7 +2,7 @@
 # shared and the static C ABI library. The C host test is the program.
 cmake_minimum_required(VERSION 3.20)
 project(fillerpack_consumer C)
-find_package(fillerpack 0.2 REQUIRED)
+find_package(fillerpack 0.3 REQUIRED)
 set(host ${CMAKE_CURRENT_LIST_DIR}/../../capi/host_test.c)
 add_executable(consumer_shared ${host})
 target_include_directories(consumer_shared PRIVATE ${CMAKE_CURRENT_LIST_DIR}/../../capi)
