@@ -16,9 +16,14 @@ fpk_status distribution_of(const char* fn, int32_t form, const double* psd, int6
     return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'psd_len' is " + std::to_string(len) + ", but form " +
                                      std::to_string(form) + " takes " + std::to_string(n) + " values (" + what + ")");
   };
-  for (int64_t k = 0; k < len; ++k)
-    if (!std::isfinite(psd[k]))
-      return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'psd' has a non-finite value at " + std::to_string(k));
+  // The length is checked against the form before a value is read.
+  const int64_t want = form == FPK_PSD_LOG_NORMAL || form == FPK_PSD_ROSIN_RAMMLER ? 2
+                       : form == FPK_PSD_TABLE                                   ? len
+                                                                                 : 3;
+  if (form >= FPK_PSD_LOG_NORMAL && form <= FPK_PSD_TABLE && len == want)
+    for (int64_t k = 0; k < len; ++k)
+      if (!std::isfinite(psd[k]))
+        return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'psd' has a non-finite value at " + std::to_string(k));
   switch (form) {
     case FPK_PSD_LOG_NORMAL:
       FPK_TRY(need_len(2, "median, geometric standard deviation"));

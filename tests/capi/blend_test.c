@@ -98,6 +98,7 @@ static void expect(fpk_status got, fpk_status want, const char* words) {
 
 static void misuse_is_named(void) {
   const double log_normal[2] = {1.0, 1.35}, bad_gsd[2] = {1.0, 0.5}, nan_psd[2] = {1.0, NAN};
+  const double three[3] = {1.0, 1.35, 2.0}; /* one value too many for a log-normal */
   const double short_table[7] = {0.5, 0.8, 1.2, 2.0, 20.0, 50.0, 20.0}; /* sums to 90 */
   const double bad_quantiles[3] = {1.0, 0.7, 1.45};
   fpk_sim* sim = NULL;
@@ -111,7 +112,7 @@ static void misuse_is_named(void) {
          FPK_ERR_INVALID, "argument 'templ' is 1");
   expect(fpk_sim_add_component(sim, "x", templ, 9, log_normal, 2, 1.0, 0.0, 0.0, &component), FPK_ERR_INVALID,
          "argument 'psd_form' is 9");
-  expect(fpk_sim_add_component(sim, "x", templ, FPK_PSD_LOG_NORMAL, log_normal, 3, 1.0, 0.0, 0.0, &component),
+  expect(fpk_sim_add_component(sim, "x", templ, FPK_PSD_LOG_NORMAL, three, 3, 1.0, 0.0, 0.0, &component),
          FPK_ERR_INVALID, "takes 2 values");
   expect(fpk_sim_add_component(sim, "x", templ, FPK_PSD_LOG_NORMAL, bad_gsd, 2, 1.0, 0.0, 0.0, &component),
          FPK_ERR_INVALID, "geometric standard deviation");
