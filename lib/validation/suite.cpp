@@ -154,7 +154,9 @@ SuiteResult run_suite(const SuiteOptions& o) {
           const bool both_modes = o.full ? ratio > 1 : (section == 'x' && ratio == 6);
           if (mode == CutoffMode::Global && !both_modes) continue;
           FluidSpec s = base(o, z.binary_steps);
-          s.components = {{s1, z.binary_n / 2}, {s1 * ratio, z.binary_n / 2}};
+          // Built, then moved in: assigning the braced list itself trips GCC 12's -Wnonnull on s390x (a false
+          // positive in vector::_M_assign_aux's memmove).
+          s.components = std::vector<FluidComponent>{{s1, z.binary_n / 2}, {s1 * ratio, z.binary_n / 2}};
           s.p_star = 1.0;
           s.cutoff_mode = mode;
           const std::vector<double> ds = {bh_diameter(s1, 1, n, 1), bh_diameter(s1 * ratio, 1, n, 1)};
