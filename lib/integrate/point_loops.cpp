@@ -20,6 +20,7 @@ using fpk::add_to_limbs;
 constexpr size_t kBlock = 128;
 
 constexpr double kMaxFinite = std::numeric_limits<double>::max();  // |x| <= this: x is finite
+inline bool is_finite(double x) { return std::fabs(x) <= kMaxFinite; }  // false for infinities and NaN
 
 // The loops, without branches in their bodies (each variant of kick and templates is its own loop). Here the
 // arrays are parameters: over restrict copies of the struct's members GCC 12 did not vectorise this loop (it
@@ -77,10 +78,11 @@ inline bool kick_drift_all(const PointArrays& a, double kick, double grow, doubl
       a.x[j] = wrap(a.x[j]);
       a.y[j] = wrap(a.y[j]);
       a.z[j] = wrap(a.z[j]);
-      // Six tests written out: a std::initializer_list here would emit its (weak, inline) members into this
-      // per-ISA object (lib/platform/isa_variant.h; CTest isa_variants_share_no_symbols, in a Debug build).
-      finite = finite && std::isfinite(a.x[j]) && std::isfinite(a.y[j]) && std::isfinite(a.z[j]) &&
-               std::isfinite(a.px[j]) && std::isfinite(a.py[j]) && std::isfinite(a.pz[j]);
+      // Six tests by this file's own is_finite: std::isfinite and a std::initializer_list are inline functions
+      // of external linkage, which a Debug build emits as weak symbols into this per-ISA object
+      // (lib/platform/isa_variant.h; CTest isa_variants_share_no_symbols).
+      finite = finite && is_finite(a.x[j]) && is_finite(a.y[j]) && is_finite(a.z[j]) && is_finite(a.px[j]) &&
+               is_finite(a.py[j]) && is_finite(a.pz[j]);
     }
   }
   return finite;
