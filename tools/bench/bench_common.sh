@@ -97,3 +97,33 @@ csv_to_markdown() {
         v("guards_us_per_step"), v("integrator_us_per_step"), v("rebuilds_per_1000_steps"), v("packing_fraction"),
         v("temperature_trans_kT"), v("peak_rss_MiB"), v("peak_rss_B_per_sphere") }'
 }
+
+# interleaved_rounds BASE_BENCH NEW_BENCH ROUNDS OUT_CSV SCENE:STEPS...: two builds of fillerpack_bench
+# against each other. Each round runs every scene on one and two threads (300 warm-up steps), base and new
+# back to back, the order swapped every round so that a drifting machine favours neither; OUT_CSV gets one
+# fillerpack_bench CSV row per run, the round first, labelled WHO-SCENE-tTHREADS.
+interleaved_rounds() {
+  local base=$1 new=$2 rounds=$3 out=$4
+  shift 4
+  [ -x "$base" ] || die "not an executable: $base"
+  [ -x "$new" ] || die "not an executable: $new"
+  local scenes="$FPK_BENCH_DIR/scenes" round spec scene steps threads order who bin row
+  echo "round,$("$new" --csv-header | head -1)" > "$out"
+  echo "machine $(machine_label), load $(load_average) before; $rounds rounds" >&2
+  for ((round = 1; round <= rounds; ++round)); do
+    for spec in "$@"; do
+      scene=${spec%%:*} steps=${spec##*:}
+      for threads in 1 2; do
+        if ((round % 2)); then order="base new"; else order="new base"; fi
+        for who in $order; do
+          bin=$base; [ "$who" = new ] && bin=$new
+          row=$("$bin" "$scenes/$scene.scene" --threads "$threads" --warmup 300 --steps "$steps" \
+                --label "$who-$scene-t$threads" --csv | tail -1)
+          echo "$round,$row" >> "$out"
+        done
+      done
+    done
+    echo "round $round of $rounds done" >&2
+  done
+  echo "load $(load_average) after" >&2
+}

@@ -15,27 +15,7 @@ set -euo pipefail
 source "$(dirname "$0")/bench_common.sh"
 [ $# -ge 2 ] || die "usage: size_ratio.sh BASE_BENCH NEW_BENCH [ROUNDS] [OUT_PREFIX]"
 base=$1 new=$2 rounds=${3:-3} out=${4:-size_ratio}
-[ -x "$base" ] || die "not an executable: $base"
-[ -x "$new" ] || die "not an executable: $new"
-scenes="$FPK_BENCH_DIR/scenes"
-echo "round,$("$new" --csv-header | head -1)" > "$out.csv"
-echo "machine $(machine_label), load $(load_average) before; $rounds rounds" >&2
-for ((round = 1; round <= rounds; ++round)); do
-  for spec in spheres4000:3000 spheres32000:400 binary10to1:600 lognormal05:200; do
-    scene=${spec%%:*} steps=${spec##*:}
-    for threads in 1 2; do
-      if ((round % 2)); then order="base new"; else order="new base"; fi
-      for who in $order; do
-        bin=$base; [ "$who" = new ] && bin=$new
-        row=$("$bin" "$scenes/$scene.scene" --threads "$threads" --warmup 300 --steps "$steps" \
-              --label "$who-$scene-t$threads" --csv | tail -1)
-        echo "$round,$row" >> "$out.csv"
-      done
-    done
-  done
-  echo "round $round of $rounds done" >&2
-done
-echo "load $(load_average) after" >&2
+interleaved_rounds "$base" "$new" "$rounds" "$out.csv" spheres4000:3000 spheres32000:400 binary10to1:600 lognormal05:200
 python3 - "$out.csv" <<'PY'
 import collections, csv, statistics, sys
 runs = collections.defaultdict(list)
