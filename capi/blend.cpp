@@ -134,7 +134,6 @@ fpk_status fpk_sim_set_blend(fpk_sim* sim, int64_t bodies, int32_t classes, doub
   b.sampling.fine_tail = fine_tail;
   b.sampling.coarse_tail = coarse_tail;
   b.sampling.keep_fine_tail = keep_fine_tail != 0;
-  sim->blend = true;
   sim->blend_start_packing_fraction = start_packing_fraction > 0.0 ? start_packing_fraction : 0.1;
   return FPK_OK;
 }

@@ -30,11 +30,12 @@ struct fpk_sim {
   std::vector<fpk::Body> bodies;            // fpk_sim_add_bodies
   std::unique_ptr<LatticeRequest> lattice;  // fpk_sim_place_on_lattice
   double box = 0.0;                         // fpk_sim_set_box, for the bodies added
-  bool blend = false;                       // fpk_sim_set_blend: the blend is the start
-  double blend_start_packing_fraction = 0.1;
+  double blend_start_packing_fraction = 0.1;  // fpk_sim_set_blend (which sets setup.blend.bodies > 0)
   std::vector<fpk::ComponentPlan> components;  // after start: what the blend's components became
   // After start.
   std::unique_ptr<fpk::Simulation> sim;
+  // fpk_sim_set_blend was called: the blend is the start.
+  bool blend() const { return setup.blend.bodies > 0; }
 };
 
 namespace fpk_capi {

@@ -10,7 +10,7 @@ namespace {
 // The start build_setup reads, from fpk_sim_place_on_lattice or fpk_sim_add_bodies and fpk_sim_set_box.
 fpk::StartSpec start_of(const fpk_sim& h) {
   fpk::StartSpec start;
-  if (h.blend) {
+  if (h.blend()) {
     if (h.setup.blend.components.empty()) throw fpk::Error("fpk_sim_set_blend was called, but no component was added (fpk_sim_add_component)");
     start.kind = fpk::StartSpec::Kind::Random;
     start.counts.assign(h.setup.templates.size(), 0);  // the components' own templates are only their shapes

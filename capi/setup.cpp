@@ -146,7 +146,7 @@ fpk_status fpk_sim_add_bodies(fpk_sim* sim, int32_t templ, int64_t count, const 
   FPK_TRY(need_pointer(fn, centres, "centres"));
   if (sim->lattice)
     return fail(FPK_ERR_STATE, std::string(fn) + ": bodies were already placed by fpk_sim_place_on_lattice; use one or the other");
-  if (sim->blend)
+  if (sim->blend())
     return fail(FPK_ERR_STATE, std::string(fn) + ": the blend (fpk_sim_set_blend) places the bodies; a blend is its own start");
   return guard(fn, [&] {
     std::vector<fpk::Body> added;
@@ -183,7 +183,7 @@ fpk_status fpk_sim_place_on_lattice(fpk_sim* sim, const int64_t* counts, int64_t
   FPK_TRY(need_finite(fn, spacing, "spacing", 0.0, false));
   if (!sim->bodies.empty())
     return fail(FPK_ERR_STATE, std::string(fn) + ": bodies were already added by fpk_sim_add_bodies; use one or the other");
-  if (sim->blend)
+  if (sim->blend())
     return fail(FPK_ERR_STATE, std::string(fn) + ": the blend (fpk_sim_set_blend) places the bodies; a blend is its own start");
   return guard(fn, [&] {
     auto r = std::make_unique<LatticeRequest>();

@@ -47,7 +47,7 @@ struct PsdSpec {
   double shape = 0.0;         // gsd | spread | exponent
   SizeDistribution::Form fit = SizeDistribution::Form::LogNormal;  // quantiles: the form fitted
   std::vector<double> percent;  // table: per bin
-  bool used = false;
+  int last_bin_line = 0;        // table: where its last bin stands (its bad bins are reported there)
   std::string unit;  // the unit word its sizes were given in ("" = the scene's length unit)
 };
 
@@ -542,8 +542,8 @@ class SceneReader {
       fail(l, "expected 'NAME lognormal MEDIAN GSD', 'NAME rosin_rammler D_PRIME SPREAD', 'NAME power_law D_MIN "
               "D_MAX EXPONENT', 'NAME quantiles D10 D50 D90 lognormal|rosin_rammler' or 'NAME table', got '" +
                   l.value + "'");
-    for (const PsdSpec& p : psds_)
-      if (p.name == w[0]) fail(l, "size distribution '" + w[0] + "' is defined twice (first on line " + std::to_string(p.line) + ")");
+    if (const PsdSpec* first = psd_named(w[0]))
+      fail(l, "size distribution '" + w[0] + "' is defined twice (first on line " + std::to_string(first->line) + ")");
     PsdSpec p;
     p.line = l.number;
     p.name = w[0];
@@ -593,9 +593,8 @@ class SceneReader {
       w.pop_back();
     }
     if (w.size() != 4) fail(l, "expected 'NAME D_LO D_HI PERCENT', got '" + l.value + "'");
-    PsdSpec* p = nullptr;
-    for (PsdSpec& q : psds_)
-      if (q.name == w[0]) p = &q;
+    const auto named = std::find_if(psds_.begin(), psds_.end(), [&](const PsdSpec& q) { return q.name == w[0]; });
+    PsdSpec* p = named == psds_.end() ? nullptr : &*named;
     if (!p) fail(l, "unknown size distribution '" + w[0] + "' (define it with 'psd = " + w[0] + " table' first)");
     if (p->form != "table") fail(l, "size distribution '" + w[0] + "' (line " + std::to_string(p->line) + ") is not a table");
     const std::vector<double> edge = psd_lengths(l, w, 1, 2, unit);
@@ -608,7 +607,7 @@ class SceneReader {
     if (p->sizes.empty()) p->sizes.push_back(edge[0]);
     p->sizes.push_back(edge[1]);
     p->percent.push_back(percent);
-    psd_bin_line_[p->name] = l.number;
+    p->last_bin_line = l.number;
   }
 
   // component = NAME PARTICLE psd=PSD [volume=F | mass=F density=RHO]
@@ -766,11 +765,7 @@ class SceneReader {
     total_bodies_ = bodies_total_;
   }
 
-  const Line& line_of(const BodySpec& b) const {
-    for (const Line& l : lines_)
-      if (l.number == b.line) return l;
-    return lines_.front();
-  }
+  const Line& line_of(const BodySpec& b) const { return line_with(b.line); }
 
   // Which keys go with which start.
   void check_start() {
@@ -819,9 +814,8 @@ class SceneReader {
     double sum = 0.0;
     for (ComponentLine& c : components_) {
       const Line& l = line_with(c.line);
-      PsdSpec* p = psd_named(c.psd);
+      const PsdSpec* p = psd_named(c.psd);
       if (!p) fail(l, "unknown size distribution '" + c.psd + "' (define it with 'psd = " + c.psd + " ...')");
-      p->used = true;
       if (p->form == "table" && p->percent.empty())
         fail(line_with(p->line), "table '" + p->name + "' has no bins (give 'psd_bin = " + p->name + " D_LO D_HI PERCENT' lines)");
       if (c.volume == 0.0 && c.mass == 0.0) {
@@ -840,8 +834,8 @@ class SceneReader {
                 std::to_string(sum) + ", not 1");
   }
 
-  PsdSpec* psd_named(const std::string& name) {
-    for (PsdSpec& p : psds_)
+  const PsdSpec* psd_named(const std::string& name) const {
+    for (const PsdSpec& p : psds_)
       if (p.name == name) return &p;
     return nullptr;
   }
@@ -854,7 +848,7 @@ class SceneReader {
 
   // The distribution a psd line describes, in internal units; a table's bad bins are reported at its last bin.
   SizeDistribution distribution(const PsdSpec& p, std::string& origin) const {
-    const Line& l = line_with(p.form == "table" && psd_bin_line_.count(p.name) ? psd_bin_line_.at(p.name) : p.line);
+    const Line& l = line_with(p.last_bin_line ? p.last_bin_line : p.line);
     try {
       if (p.form == "lognormal") return SizeDistribution::log_normal(p.sizes[0], p.shape);
       if (p.form == "rosin_rammler") return SizeDistribution::rosin_rammler(p.sizes[0], p.shape);
@@ -930,8 +924,7 @@ class SceneReader {
     st.random_orientations = sc_.random_orientations;
     for (const ComponentLine& c : components_) {
       std::string origin;
-      SizeDistribution psd = distribution(*std::find_if(psds_.begin(), psds_.end(),
-                                                        [&](const PsdSpec& p) { return p.name == c.psd; }), origin);
+      SizeDistribution psd = distribution(*psd_named(c.psd), origin);
       d.blend.components.push_back(ComponentSpec{c.name, c.templ, psd, c.volume, c.mass, c.density, origin});
     }
     d.blend.bodies = static_cast<size_t>(bodies_total_);
@@ -986,7 +979,6 @@ class SceneReader {
   std::map<std::string, int> type_index_;
   std::vector<BodySpec> bodies_;
   std::vector<PsdSpec> psds_;
-  std::map<std::string, int> psd_bin_line_;  // a table's last bin line
   std::vector<ComponentLine> components_;
   SizeSampling sampling_;
   bool cutoff_given_ = false;

@@ -137,7 +137,7 @@ void place_bodies(const SetupDescription& d, double largest_size, BuiltSetup& ou
 // twice the largest cutoff the minimum image breaks. A box that would break before the solids reach the random
 // close packing of equal spheres (0.64) is refused here; a denser packing would stop the run with the
 // simulation's own box error, and `fillerpack check` prints the packing fraction at which that would happen.
-void check_blend_box(const SetupDescription& d, BuiltSetup& out) {
+void check_blend_box(const SetupDescription& d, size_t bodies, BuiltSetup& out) {
   const System& sys = out.system;
   std::vector<char> used(sys.types.size(), 0);
   for (const Body& b : sys.bodies)
@@ -151,8 +151,8 @@ void check_blend_box(const SetupDescription& d, BuiltSetup& out) {
   const double side_at_rcp = out.blend_solid_side / det_root(kRandomClosePacking, 3);
   if (!d.pressure || side_at_rcp > 2.0 * out.blend_largest_cutoff) return;
   const double ratio = 2.0 * out.blend_largest_cutoff / side_at_rcp;
-  const double need = static_cast<double>(d.blend.bodies) * ratio * ratio * ratio;
-  throw Error("the blend's " + std::to_string(d.blend.bodies) + " bodies cannot hold its coarsest particles: at "
+  const double need = static_cast<double>(bodies) * ratio * ratio * ratio;
+  throw Error("the blend's " + std::to_string(bodies) + " bodies cannot hold its coarsest particles: at "
               "packing fraction 0.64 they fill a box of side " + std::to_string(side_at_rcp) +
               ", and the box must stay above twice the largest cutoff, " + std::to_string(2.0 * out.blend_largest_cutoff) +
               "; give at least " + std::to_string(static_cast<long long>(std::ceil(need))) +
@@ -169,8 +169,7 @@ SetupDescription with_blend_expanded(const SetupDescription& d, std::vector<Comp
     return make_template(probe, s).templ.particle_volume;
   };
   plans = add_components(d.blend, e.types, e.templates, e.start.counts, e.params, particle_volume);
-  e.blend = BlendSpec{};
-  e.blend.bodies = d.blend.bodies;
+  e.blend = BlendSpec{};  // expanded: its types, templates and counts are the description's own now
   return e;
 }
 
@@ -194,7 +193,7 @@ BuiltSetup build_setup(const SetupDescription& given) {
   assign_size_volumes(out.system.templates, diameters);
   out.sizes_are_d3 = only_free_spheres(out.system.templates);
   place_bodies(d, largest_size, out);
-  if (!given.blend.components.empty()) check_blend_box(d, out);
+  if (!given.blend.components.empty()) check_blend_box(d, given.blend.bodies, out);
   out.size_volume_mean = mean_size_volume(out.system);
   out.params.constant_pressure = d.pressure.has_value();
   if (d.pressure) {

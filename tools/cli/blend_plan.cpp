@@ -80,8 +80,9 @@ void print_blend_plan(const fpk::Scene& sc, const fpk::Simulation& sim, const Sh
               sc.components.size(), bodies, classes);
   const SizeUnit su = size_unit(sc, u);
   for (const fpk::ComponentPlan& c : sc.components) {
-    const fpk::BodyTemplate& first = sc.system.templates[*std::max_element(c.class_template.begin(), c.class_template.end())];
-    std::printf("  component %s: %s, %s%s%s\n", c.name.c_str(), first.name.c_str(),
+    // The shape's name, from a class that has bodies (every class's template is the same shape, scaled).
+    const fpk::BodyTemplate& shape = sc.system.templates[*std::max_element(c.class_template.begin(), c.class_template.end())];
+    std::printf("  component %s: %s, %s%s%s\n", c.name.c_str(), shape.name.c_str(),
                 c.psd->describe(su.per_internal, su.name).c_str(), c.psd_origin.empty() ? "" : "; ", c.psd_origin.c_str());
     std::printf("    its shape at its sphere types' own size has d_ref = %.6g %s; volume share of the solids asked %.4f "
                 "%%, given %.4f %%\n", c.reference_diameter * su.per_internal, su.name.c_str(), 100.0 * c.volume_share_asked,
