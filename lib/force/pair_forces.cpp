@@ -193,7 +193,7 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
                             nullptr, 0, coeff_.data(), ntypes_, in.box, 1.0 / in.box,
                             in.seed, in.step, kappa_, random_amplitude_,
                             scale_.force_to_fixed, scale_.energy_to_fixed, scale_.max_pair_force,
-                            scale_.heavy_pair_force, scale_.max_pair_energy,
+                            heavy_pair_force_for(scale_, list.max_degree()), scale_.max_pair_energy,
                             n, n >= kFirstReadPrefetchSlots ? list.first_read_lead() : 0};
   // Without friction there is no noise either (lambda^2 = 2 kappa kT): no draws.
   const PairRangeKernel kernel = pair_kernel_for(uniform_n_, random_amplitude_ != 0.0, ntypes_ == 1, offsets_used, compute_energy_);
@@ -296,8 +296,9 @@ void PairForces::compute(const PairInputs& in, const VerletList& list, ThreadPoo
           << ") at r = " << bad->bad_r << " has force " << bad->bad_f << " (" << bad->bad_f / scale_.force_unit
           << " F0; limit 2^24 F0 = " << scale_.max_pair_force << ")";
     } else {
-      msg << heavy << " pairs have forces above 2^17 F0 = " << scale_.heavy_pair_force << " (limit "
-          << kMaxHeavyPairsPerStep << " per step)";
+      const double heavy_f = heavy_pair_force_for(scale_, list.max_degree());
+      msg << heavy << " pairs have forces above " << heavy_f / scale_.force_unit << " F0 = " << heavy_f << " (limit "
+          << kMaxHeavyPairsPerStep << " per step, with up to " << list.max_degree() << " neighbours per sphere)";
     }
     msg << "; spheres overlap far too deeply: use a smaller time step, a larger tau_p, or a start without overlaps";
     throw OverflowError(msg.str());

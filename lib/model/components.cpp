@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "math/det_math.h"
@@ -122,6 +123,12 @@ std::vector<ComponentPlan> add_components(
   double solids = 0.0;
   for (size_t c = 0; c < m; ++c) solids += sample_d3(samples[c]);
 
+  // The finest class of the blend: its spheres keep their reference masses (components.h).
+  double finest = std::numeric_limits<double>::infinity();
+  for (const SizeSample& sample : samples)
+    for (const SizeClass& cl : sample.classes)
+      if (cl.count > 0) finest = std::min(finest, cl.diameter);
+
   const size_t reference_types = types.size();
   std::vector<int> origin(reference_types);  // every type's reference type (itself for the scene's own)
   for (size_t t = 0; t < reference_types; ++t) origin[t] = static_cast<int>(t);
@@ -146,12 +153,13 @@ std::vector<ComponentPlan> add_components(
         plan.class_template.push_back(-1);
         continue;
       }
-      const double f = cl.diameter / plan.reference_diameter;
+      const double f = cl.diameter / plan.reference_diameter, heavier = cl.diameter / finest;
       std::vector<int> derived(reference_types, -1);
       for (int t : own) {
         SphereType st = types[t];
         st.name = types[t].name + "_" + spec.name + "_" + std::to_string(k + 1);
-        st.sigma *= f;  // the mass stays: see components.h
+        st.sigma *= f;
+        st.mass *= heavier * heavier * heavier;  // see components.h
         derived[t] = static_cast<int>(types.size());
         origin.push_back(t);
         types.push_back(st);

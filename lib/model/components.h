@@ -6,11 +6,16 @@
 // diameter of the shape built from its sphere types as defined ((6 V / pi)^(1/3), V its particle volume by the
 // scene's volume convention; a free sphere's d_ref is its Barker-Henderson diameter). Every length of the
 // particle scales with f: its types' sigma (so their BH diameters and contact lengths), an explicit site
-// spacing, a cluster's positions. Masses do not scale: every sphere keeps its reference type's mass. No
-// equilibrium average depends on the masses (the packing at a pressure is a configurational property), and equal
-// sphere masses let the coarse particles move as fast as the fine ones (with masses ~ d^3 a particle 20 times
-// larger would take 20^(5/2) ~ 1800 times longer to move its own size) while the time step stays that of the
-// finest spheres. The component's density enters only where mass fractions become volume fractions.
+// spacing, a cluster's positions. Masses scale with volume from the blend's finest class: a sphere of a class of
+// size d weighs its reference type's mass times (d / d_finest)^3, d_finest the smallest class diameter of all the
+// blend's components, so the finest spheres keep the scene's masses (and the time step they set) and every
+// coarser one has the density of the finest. Equal masses would not do: a coarse sphere of mass 1 among fines
+// 20 times smaller has ~2000 DPD partners, whose summed friction kappa sum w^2 / m (~10^3 per unit time) the
+// explicit integrator overshoots at any usable time step (a 20:1 binary heats from kT to 22 kT in six steps).
+// With masses ~ d^3 that rate falls as 1 / d. No equilibrium average depends on the masses (the packing at a
+// pressure is a configurational property), and a coarse particle's motion among many partners is
+// friction-limited (diffusion kT / sum of its frictions, whatever its mass), so the heavier masses cost no
+// sampling. The component's density enters only where mass fractions become volume fractions.
 //
 // The bodies asked for are shared between the components by number in proportion to volume fraction over mean
 // particle volume (iterated with each component's sample, whose fine cut may rise, until the counts settle);

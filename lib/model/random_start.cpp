@@ -25,41 +25,74 @@ double wrap(double x, double box) {
 
 double min_image(double dx, double box) { return dx - box * std::floor(dx / box + 0.5); }
 
-// Placed spheres in a cell grid of cells at least as wide as the largest clearance, so a trial sphere
-// only meets the 27 cells around its own. Too small a box for 3 cells per side: one cell, every pair.
-// At most about two cells per sphere: a dilute start in a huge box gets coarser cells, not a huge grid.
-// Each cell is a linked list through the spheres (head_, next_): 4 bytes per cell and per sphere, where a vector
-// per cell cost about 80 bytes per sphere, the largest transient of a 10^6-sphere start.
+// Placed spheres in cell grids, one per size group: the types grouped by clearance diameter so that within a
+// group the widest is at most twice the narrowest, each group's grid with cells at least as wide as its widest.
+// A trial sphere meets the cells of each group that come within its clearance of that group's widest, so a
+// small sphere among few large ones scans 27 small cells and the large ones' few, not a grid sized by the large
+// diameter (a 20:1 binary of 160000 spheres in 4^3 cells: two thirds of all placed spheres per trial, minutes
+// of start-up). The test itself is exact (every placed sphere within reach is measured), so the grids only
+// change the cost, never which trial is accepted. Too small a box for 3 cells per side: one cell, every
+// sphere. At most about two cells per sphere of the group: a dilute start in a huge box gets coarser cells,
+// not a huge grid. Each cell is a linked list through the spheres (head, next_): 4 bytes per cell and per
+// sphere, where a vector per cell cost about 80 bytes per sphere, the largest transient of a 10^6-sphere start.
 class PlacedSpheres {
  public:
-  PlacedSpheres(double box, double widest, size_t spheres) : box_(box) {
-    const double cells = std::floor(box / widest);
-    n_ = cells >= 3.0 ? static_cast<int>(std::min(cells, 1024.0)) : 1;
-    while (n_ > 3 && static_cast<double>(n_) * n_ * n_ > 2.0 * static_cast<double>(spheres) + 27.0) --n_;
-    head_.assign(static_cast<size_t>(n_) * n_ * n_, kNone);
+  // spheres_of_type[t]: how many spheres of type t will be placed (what sizes the grids).
+  PlacedSpheres(double box, const std::vector<double>& d, const std::vector<size_t>& spheres_of_type)
+      : box_(box), d_(d), group_of_type_(d.size(), -1) {
+    std::vector<int> by_size;
+    for (size_t t = 0; t < d.size(); ++t)
+      if (spheres_of_type[t] > 0) by_size.push_back(static_cast<int>(t));
+    std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return d[a] < d[b]; });
+    size_t spheres = 0;
+    for (size_t k = 0; k < by_size.size(); ++k) {
+      const int t = by_size[k];
+      if (groups_.empty() || d[t] > 2.0 * groups_.back().narrowest) groups_.push_back(Group{d[t], d[t], 1, 0, {}});
+      Group& g = groups_.back();
+      g.widest = d[t];
+      g.count += spheres_of_type[t];
+      group_of_type_[t] = static_cast<int>(groups_.size() - 1);
+      spheres += spheres_of_type[t];
+    }
+    for (Group& g : groups_) {
+      const double cells = std::floor(box / g.widest);
+      int n = cells >= 3.0 ? static_cast<int>(std::min(cells, 1024.0)) : 1;
+      while (n > 3 && static_cast<double>(n) * n * n > 2.0 * static_cast<double>(g.count) + 27.0) --n;
+      g.side = n;
+      g.head.assign(static_cast<size_t>(n) * n * n, kNone);
+    }
     next_.reserve(spheres);
     pos_.reserve(spheres);
     type_.reserve(spheres);
   }
 
   // Whether a sphere of type t at p keeps its clearance from every placed sphere.
-  bool clear(const Vec3& p, int t, const std::vector<double>& d) const {
-    const int c[3] = {cell(p.x), cell(p.y), cell(p.z)};
-    const int reach = n_ >= 3 ? 1 : 0;
-    for (int i = -reach; i <= reach; ++i)
-      for (int j = -reach; j <= reach; ++j)
-        for (int k = -reach; k <= reach; ++k)
-          for (uint32_t s = head_[index(c[0] + i, c[1] + j, c[2] + k)]; s != kNone; s = next_[s]) {
-            const double r = 0.5 * (d[t] + d[type_[s]]);
-            const double dx = min_image(p.x - pos_[s].x, box_), dy = min_image(p.y - pos_[s].y, box_),
-                         dz = min_image(p.z - pos_[s].z, box_);
-            if (dx * dx + dy * dy + dz * dz < r * r) return false;
+  bool clear(const Vec3& p, int t) const {
+    for (const Group& g : groups_) {
+      const int n = g.side;
+      // cells of g that a sphere of g can be in and still reach p: within (d_t + widest) / 2 of p's cell
+      const int reach = static_cast<int>(std::ceil(0.5 * (d_[t] + g.widest) * n / box_));
+      const bool all = n < 3 || 2 * reach + 1 >= n;
+      const int c[3] = {cell(p.x, n), cell(p.y, n), cell(p.z, n)};
+      const int lo = all ? 0 : -reach, hi = all ? n - 1 : reach;
+      for (int i = lo; i <= hi; ++i)
+        for (int j = lo; j <= hi; ++j)
+          for (int k = lo; k <= hi; ++k) {
+            const size_t at = all ? index(i, j, k, n) : index(c[0] + i, c[1] + j, c[2] + k, n);
+            for (uint32_t s = g.head[at]; s != kNone; s = next_[s]) {
+              const double r = 0.5 * (d_[t] + d_[type_[s]]);
+              const double dx = min_image(p.x - pos_[s].x, box_), dy = min_image(p.y - pos_[s].y, box_),
+                           dz = min_image(p.z - pos_[s].z, box_);
+              if (dx * dx + dy * dy + dz * dz < r * r) return false;
+            }
           }
+    }
     return true;
   }
 
   void add(const Vec3& p, int t) {
-    uint32_t& head = head_[index(cell(p.x), cell(p.y), cell(p.z))];
+    Group& g = groups_[group_of_type_[t]];
+    uint32_t& head = g.head[index(cell(p.x, g.side), cell(p.y, g.side), cell(p.z, g.side), g.side)];
     next_.push_back(head);
     head = static_cast<uint32_t>(pos_.size());
     pos_.push_back(p);
@@ -67,16 +100,24 @@ class PlacedSpheres {
   }
 
  private:
-  int cell(double x) const { return std::min(n_ - 1, static_cast<int>(x / box_ * n_)); }
-  size_t index(int i, int j, int k) const {
-    auto w = [this](int a) { return static_cast<size_t>((a % n_ + n_) % n_); };
-    return (w(i) * n_ + w(j)) * n_ + w(k);
+  struct Group {
+    double narrowest, widest;
+    size_t count;  // spheres of the group's types to be placed
+    int side;      // cells per box side
+    std::vector<uint32_t> head;
+  };
+  int cell(double x, int n) const { return std::min(n - 1, static_cast<int>(x / box_ * n)); }
+  static size_t index(int i, int j, int k, int n) {
+    auto w = [n](int a) { return static_cast<size_t>((a % n + n) % n); };
+    return (w(i) * n + w(j)) * n + w(k);
   }
 
   static constexpr uint32_t kNone = 0xffffffffu;
   double box_;
-  int n_ = 1;
-  std::vector<uint32_t> head_, next_;
+  std::vector<double> d_;
+  std::vector<int> group_of_type_;
+  std::vector<Group> groups_;
+  std::vector<uint32_t> next_;
   std::vector<Vec3> pos_;
   std::vector<int> type_;
 };
@@ -138,9 +179,10 @@ RandomStartReport place_randomly(System& s, const RandomStart& start) {
   for (int t : order) asked += s.templates[t].particle_volume;
   asked /= volume;
 
-  size_t spheres = 0;
-  for (int t : order) spheres += s.templates[t].positions.size();
-  PlacedSpheres placed(start.box, *std::max_element(start.type_diameters.begin(), start.type_diameters.end()), spheres);
+  std::vector<size_t> spheres_of_type(s.types.size(), 0);
+  for (int t : order)
+    for (int type : s.templates[t].sphere_types) ++spheres_of_type[type];
+  PlacedSpheres placed(start.box, start.type_diameters, spheres_of_type);
   RandomStartReport report;
   double filled = 0.0;
   uint64_t draw = 0;  // running index of the attempt: every attempt has draws of its own
@@ -163,7 +205,7 @@ RandomStartReport place_randomly(System& s, const RandomStart& start) {
       for (size_t k = 0; k < t.positions.size() && done; ++k) {
         const Vec3 r = b.R + rot * t.positions[k];
         trial.emplace_back(wrap(r.x, start.box), wrap(r.y, start.box), wrap(r.z, start.box));
-        done = placed.clear(trial.back(), t.sphere_types[k], start.type_diameters);
+        done = placed.clear(trial.back(), t.sphere_types[k]);
       }
       if (!done) continue;
       for (size_t k = 0; k < trial.size(); ++k) placed.add(trial[k], t.sphere_types[k]);

@@ -456,7 +456,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   // the fullest cell is below the limit, no sphere can reach it and the exact count is skipped.
   uint32_t fullest = 0;
   for (size_t c = 0; cells > 0 && c + 1 < grid_.head.size(); ++c) fullest = std::max(fullest, grid_.head[c + 1] - grid_.head[c]);
-  join_parts(n, s, cells > 0 && 27u * fullest < static_cast<uint32_t>(kMaxNeighboursPerSphere), pool);
+  join_parts(n, s, cells > 0 && 27u * fullest <= kBoundedDegree, pool);
 }
 
 const uint32_t* VerletList::neighbours_of(size_t i) const {
@@ -476,6 +476,7 @@ void VerletList::join_parts(size_t n, const SphereCoords& s, bool degrees_bounde
   for_each_piece_on_threads(pool, parts, [&](size_t p) {  // the same offsets for any thread count
     for (size_t i = piece_first_[p]; p > 0 && i < piece_first_[p + 1]; ++i) offsets_[i + 1] += static_cast<uint32_t>(base[p]);
   });
+  max_degree_ = kBoundedDegree;
   if (degrees_bounded) return;
 
   std::vector<uint32_t> degree(n, 0);
@@ -485,12 +486,16 @@ void VerletList::join_parts(size_t n, const SphereCoords& s, bool degrees_bounde
     degree[i] += count;
     for (uint32_t k = 0; k < count; ++k) ++degree[js[k]];
   }
-  for (size_t i = 0; i < n; ++i)
-    if (degree[i] >= static_cast<uint32_t>(kMaxNeighboursPerSphere))
+  uint32_t most = 0;
+  for (size_t i = 0; i < n; ++i) {
+    most = std::max(most, degree[i]);
+    if (degree[i] > kMaxNeighboursPerSphere)
       throw Error("neighbour list: sphere " + std::to_string(s.id ? s.id[i] : i) + " has " +
                   std::to_string(degree[i]) + " neighbours within r_c + skin (limit " +
                   std::to_string(kMaxNeighboursPerSphere) +
                   "): the system is far too dense or the cutoff far too large");
+  }
+  max_degree_ = std::max(most, kBoundedDegree);
 }
 
 void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPool* pool) {

@@ -73,6 +73,9 @@ class VerletList {
   // The neighbours of sphere i: neighbours_of(i)[0 .. offsets()[i + 1] - offsets()[i]).
   const uint32_t* neighbours_of(size_t i) const;
   size_t pair_count() const { return offsets_.empty() ? 0 : offsets_.back(); }
+  // A bound on any sphere's neighbour count at the last build, at least kBoundedDegree (math/fixed_point.h): the
+  // exact largest count where it exceeds that, counted only when the cells' occupancies do not rule it out.
+  uint32_t max_degree() const { return max_degree_; }
   // The memory the list holds (offsets and the pieces' capacities).
   size_t list_bytes() const;
   uint64_t build_count() const { return builds_; }
@@ -137,6 +140,7 @@ class VerletList {
   std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;
   bool by_class_ = false;  // the last build listed pairs by size collection
+  uint32_t max_degree_ = 0;
   SizeCollections collections_;  // the last build's, when by_class_
   bool cell_ordered_ = false;
   size_t first_read_lead_ = 0;  // the slots were in grid_ cell order at the last build: cell c's are head[c] ..

@@ -92,6 +92,11 @@ TEST(SceneBlend, MassFractionsBecomeVolumeSharesByTheDensities) {
 TEST(SceneBlend, AShapedComponentIsTheShapeScaledToEachClassSize) {
   const Scene s = parse(kHead + "n_pair = A A 18\npsd = p lognormal 3 1.3\ncomponent = cubes cube 3 hollow A psd=p\n");
   const ComponentPlan& plan = s.components[0];
+  size_t first_used = plan.sample.classes.size();
+  for (size_t k = plan.sample.classes.size(); k-- > 0;)
+    if (plan.class_template[k] >= 0) first_used = k;
+  ASSERT_LT(first_used, plan.sample.classes.size());
+  const double finest = plan.sample.classes[first_used].diameter;
   int checked = 0;
   for (size_t k = 0; k < plan.sample.classes.size(); ++k) {
     if (plan.class_template[k] < 0) continue;
@@ -103,7 +108,10 @@ TEST(SceneBlend, AShapedComponentIsTheShapeScaledToEachClassSize) {
     const SphereType& ty = s.system.types[t.sphere_types[0]];
     const double f = plan.sample.classes[k].diameter / plan.reference_diameter;
     EXPECT_NEAR(ty.sigma, f, 1e-14 * f);
-    EXPECT_EQ(ty.mass, 1.0);  // masses change no equilibrium average: every class keeps the reference's
+    // Masses scale as d^3 from the finest class (components.h), whose spheres keep the reference's.
+    const double heavier = plan.sample.classes[k].diameter / finest;
+    EXPECT_NEAR(ty.mass, heavier * heavier * heavier, 1e-12 * heavier * heavier * heavier);
+    EXPECT_EQ(k == first_used, ty.mass == 1.0) << "class " << k;
     // The derived type keeps its reference type's exponent.
     bool has_18 = false;
     for (const ExponentOverride& o : s.params.n_overrides)

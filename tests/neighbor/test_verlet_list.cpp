@@ -8,6 +8,7 @@
 
 #include "math/error.h"
 #include "model/initial_config.h"
+#include "math/fixed_point.h"
 #include "neighbor/verlet_list.h"
 #include "parallel/thread_pool.h"
 
@@ -422,10 +423,11 @@ TEST(VerletList, NoPairOfCellsTwoApartIsMissedWhenCellsAreWiderThanTheListRange)
   expect_no_pair_missed_while_no_rebuild_is_due(25.9, 18);
 }
 
-// The fixed-point bound of math/fixed_point.h needs fewer than kMaxNeighboursPerSphere neighbours per sphere;
-// the build skips the exact count only when the cell occupancies rule it out. One sphere with 8200 others on
-// a shell around it must be refused, whether its slots are in cell order or not.
-TEST(VerletList, RefusesASphereWithTooManyNeighbours) {
+// The fixed-point bound of math/fixed_point.h lowers the heavy-pair force in proportion to the most list
+// neighbours of any sphere: the build must report that count exactly once it may exceed kBoundedDegree (it skips
+// the count only when the cells' occupancies rule that out), whether its slots are in cell order or not. One
+// sphere with 8200 others on a shell around it: max_degree() is 8200.
+TEST(VerletList, ReportsTheMostNeighboursOfAnySphereAboveTheBoundedDegree) {
   for (bool sorted : {false, true}) {
     Cloud c;
     const size_t n = 8201;
@@ -443,12 +445,34 @@ TEST(VerletList, RefusesASphereWithTooManyNeighbours) {
     VerletList list;
     list.configure({1.0}, 1, 0.3);
     if (sorted) c = in_cell_order(c, list, 20.0);
-    try {
-      list.build(c.coords(), 20.0);
-      FAIL() << "expected the neighbour limit to stop the build, sorted " << sorted;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find("neighbours within r_c + skin"), std::string::npos) << e.what();
-    }
+    list.build(c.coords(), 20.0);
+    EXPECT_EQ(list.max_degree(), n - 1) << "sorted " << sorted;
+  }
+}
+
+// Beyond kMaxNeighboursPerSphere the heavy-pair force would fall below 2^12 F0: the build refuses. A large
+// sphere (type 0) with 2^18 + 1 small ones (type 1) on a shell of radius 20 around it, the small ones 0.14
+// apart, beyond their own list range of 0.011.
+TEST(VerletList, RefusesASphereWithMoreNeighboursThanTheFixedPointBoundAllows) {
+  Cloud c;
+  const size_t n = kMaxNeighboursPerSphere + 2;
+  for (size_t k = 0; k < n; ++k) {
+    const double t = k == 0 ? 0.0 : (static_cast<double>(k) - 0.5) / (n - 1);
+    const double zc = 1.0 - 2.0 * t, rho = std::sqrt(std::max(0.0, 1.0 - zc * zc)), phi = 2.399963229728653 * k;
+    const double r = k == 0 ? 0.0 : 20.0;
+    c.x.push_back(30.0 + r * rho * std::cos(phi));
+    c.y.push_back(30.0 + r * rho * std::sin(phi));
+    c.z.push_back(30.0 + r * zc);
+    c.body.push_back(static_cast<int32_t>(k));
+    c.type.push_back(k == 0 ? 0 : 1);
+  }
+  VerletList list;
+  list.configure({20.05, 20.05, 20.05, 0.001}, 2, 0.01);
+  try {
+    list.build(c.coords(), 60.0);
+    FAIL() << "expected the neighbour limit to stop the build";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("neighbours within r_c + skin (limit 262144)"), std::string::npos) << e.what();
   }
 }
 
