@@ -123,8 +123,9 @@ struct CellStencil {
 // Makes room for `need` entries in a list piece. The pieces keep their capacity from build to build (the join
 // shrinks the list's size, never its capacity), so this reallocates rarely; by a quarter, not the doubling of
 // std::vector::resize, because at a million spheres the list is the largest array there is, and a reallocation
-// holds the old and the new array at once.
-inline void ensure_room(std::vector<uint32_t>& piece, size_t need) {
+// holds the old and the new array at once. peak keeps the most any call needed (what size_pieces sizes by).
+inline void ensure_room(std::vector<uint32_t>& piece, size_t need, size_t& peak) {
+  peak = std::max(peak, need);
   if (piece.size() >= need) return;
   if (piece.capacity() < need) piece.reserve(need + need / 4 + 64);
   piece.resize(piece.capacity());
@@ -388,13 +389,13 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   const double* fz = frac_z_.data();
   const double box2 = box * box;
   const bool one_type = ntypes_ == 1;
-  auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used, CellStencil& stencil) {
+  auto collect = [&](size_t i, std::vector<uint32_t>& out, size_t& used, size_t& peak, CellStencil& stencil) {
     const int32_t bi = s.body[i];
     const double sxi = fx[i], syi = fy[i], szi = fz[i];
     const double* cut2 = &list_cut2_[s.type[i] * ntypes_];
     const RunScan run{fx, fy, fz, s.body, one_type ? nullptr : s.type, cut2, sxi, syi, szi, box2, bi};
     auto scan = [&](const uint32_t* js, size_t count) {
-      ensure_room(out, used + count);
+      ensure_room(out, used + count, peak);
       uint32_t* o = out.data() + used;
       size_t m = 0;
       for (size_t k = 0; k < count; ++k) {
@@ -434,7 +435,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
       room += hi - lo;
     }
     if (nruns == 0) return;
-    ensure_room(out, used + room);
+    ensure_room(out, used + room, peak);
     used += scan_runs(run, runs, nruns, out.data() + used);
   };
 
@@ -444,13 +445,14 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
   offsets_.assign(n + 1, 0);
   for_each_piece_on_threads(pool, pieces_.size(), [&](size_t p) {
     std::vector<uint32_t>& piece = pieces_[p];  // keeps its size
-    size_t used = 0;
+    size_t used = 0, peak = 0;
     CellStencil stencil;
     for (size_t i = piece_first_[p]; i < piece_first_[p + 1]; ++i) {
-      collect(i, piece, used, stencil);
+      collect(i, piece, used, peak, stencil);
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global in join_parts
     }
     part_used_[p] = used;
+    part_peak_[p] = peak;
   });
   // A sphere's neighbours all sit in the 27 cells around it (cells at least one list range wide): when 27 x
   // the fullest cell is below the limit, no sphere can reach it and the exact count is skipped.
@@ -554,6 +556,26 @@ void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPo
   auto spans_all = [&](double range, int d) {
     return col.side[d] == 0 || 2.0 * std::ceil(range * col.side[d] / box) + 1.0 >= col.side[d];
   };
+  // How a sphere of type a searches collection d, worked out once per build rather than per sphere (the
+  // division and rounding were a seventh of the search loop's time): all of d's spheres as one run, or the
+  // cells within `reach` (in d's cell units) of its position, `r` cells either way, whose runs need periodic
+  // images unless `near` (the cells do not wrap and span less than 0.4 of the box).
+  struct TypeSearch {
+    double reach = 0.0;
+    int r = 0;
+    bool all = true, near = false;
+  };
+  std::vector<TypeSearch> type_search(static_cast<size_t>(nt) * ncol);
+  for (int a = 0; a < nt; ++a)
+    for (int d = 0; d < ncol; ++d) {
+      TypeSearch& how = type_search[static_cast<size_t>(a) * ncol + d];
+      const double range = type_range[static_cast<size_t>(a) * ncol + d];
+      how.all = spans_all(range, d);
+      if (how.all) continue;
+      how.reach = range * col.side[d] / box;
+      how.r = static_cast<int>(std::ceil(how.reach));
+      how.near = 5 * (how.r + 1) <= 2 * col.side[d];
+    }
   // A pair of collections c != d is searched from one side only, the side whose estimated cost is lower:
   // spheres of c each walk the runs of d's cells near them and measure the candidates in them. Few big
   // spheres over many cells of small ones beats many small spheres over mostly empty cells of big ones;
@@ -587,7 +609,7 @@ void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPo
   offsets_.assign(n + 1, 0);
   for_each_piece_on_threads(pool, pieces_.size(), [&](size_t p) {
     std::vector<uint32_t>& out = pieces_[p];
-    size_t used = 0;
+    size_t used = 0, peak = 0;
     constexpr size_t kRuns = 64;
     SlotRun runs[kRuns];
     CellStencil stencil;
@@ -601,7 +623,7 @@ void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPo
       // stay (in cell order the runs already start past i).
       auto flush = [&](bool own) {
         if (nruns == 0) return;
-        ensure_room(out, used + room);
+        ensure_room(out, used + room, peak);
         uint32_t* o = out.data() + used;
         const size_t m = scan_runs(scan, runs, nruns, o);
         if (slot_ordered) {
@@ -630,14 +652,14 @@ void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPo
         if (!searches[c * ncol + d]) continue;
         const bool own = d == c;
         const size_t base = col.cell_base[d];
-        const double range = type_range[static_cast<size_t>(a) * ncol + d];
-        if (spans_all(range, d)) {
+        const TypeSearch& how = type_search[static_cast<size_t>(a) * ncol + d];
+        if (how.all) {
           add_run(head[base], head[col.cell_base[d + 1]], true, own);
           flush(own);
           continue;
         }
         const int cells = col.side[d];
-        const double reach = range * cells / box;
+        const double reach = how.reach;
         if (own && reach > kFullStencilReach && reach <= 1.0) {  // the 27 cells around its cell, as the plain grid's
           const size_t cell = grid_.cell_of[i];
           if (cell != stencil.cell) {
@@ -651,31 +673,34 @@ void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPo
         // In d's cell units: i's position u, its cell k = floor(u), and the reach R. Along an axis, the cells
         // at offset o > 0 start o - (u - k) away, those at o < 0 end -o - 1 + (u - k) away.
         const double to_cells = cells, reach2 = reach * reach;
-        const int r = static_cast<int>(std::ceil(reach));
+        const int r = how.r;
         const double ux = fx[i] * to_cells, uy = fy[i] * to_cells, uz = fz[i] * to_cells;
         const int kx = std::min(static_cast<int>(ux), cells - 1), ky = std::min(static_cast<int>(uy), cells - 1),
                   kz = std::min(static_cast<int>(uz), cells - 1);
         const double px_in = ux - kx, py_in = uy - ky, pz_in = uz - kz;
         auto gap = [](int o, double in) { return o > 0 ? o - in : o < 0 ? -o - 1 + in : 0.0; };
-        // A run needs no periodic images when its cells do not wrap and span less than 0.4 of the box.
-        const bool near = 5 * (r + 1) <= 2 * cells;
+        // An index k + o (|o| <= r < cells, not spans-all) back in the box without a division.
+        auto wrapped = [cells](int k) { return k < 0 ? k + cells : k >= cells ? k - cells : k; };
         for (int ox = -r; ox <= r; ++ox) {
           const double gx = gap(ox, px_in), gx2 = gx * gx;
           if (gx2 >= reach2) continue;
           for (int oy = -r; oy <= r; ++oy) {
             const double gy = gap(oy, py_in), rest = reach2 - gx2 - gy * gy;
             if (rest <= 0.0) continue;
-            const double z_reach = std::sqrt(rest);
-            const int z_hi = std::min(r, static_cast<int>(pz_in + z_reach)), z_lo = -std::min(r, static_cast<int>(1.0 - pz_in + z_reach));
+            // The cells of the column within the reach: offset o > 0 while (o - pz)^2 <= rest, o < 0 while
+            // (-o - 1 + pz)^2 <= rest (no square root: r is 1 for most spheres).
+            int z_hi = 0, z_lo = 0;
+            while (z_hi < r && (z_hi + 1 - pz_in) * (z_hi + 1 - pz_in) <= rest) ++z_hi;
+            while (-z_lo < r && (pz_in - z_lo) * (pz_in - z_lo) <= rest) --z_lo;
             const int nx = kx + ox, ny = ky + oy;
             const bool column_wraps = nx < 0 || nx >= cells || ny < 0 || ny >= cells;
-            const size_t column = base + (static_cast<size_t>((nx + cells) % cells) * cells + (ny + cells) % cells) * cells;
+            const size_t column = base + (static_cast<size_t>(wrapped(nx)) * cells + wrapped(ny)) * cells;
             if (kz + z_lo >= 0 && kz + z_hi < cells) {  // the column's cells kz + z_lo .. kz + z_hi are one run
-              add_run(head[column + kz + z_lo], head[column + kz + z_hi + 1], column_wraps || !near, own);
+              add_run(head[column + kz + z_lo], head[column + kz + z_hi + 1], column_wraps || !how.near, own);
             } else {
               for (int oz = z_lo; oz <= z_hi; ++oz) {
                 const int nz = kz + oz;
-                const size_t k = column + (nz + cells) % cells;
+                const size_t k = column + wrapped(nz);
                 add_run(head[k], head[k + 1], true, own);
               }
             }
@@ -686,6 +711,7 @@ void VerletList::build_by_collection(const SphereCoords& s, double box, ThreadPo
       offsets_[i + 1] = static_cast<uint32_t>(used);  // local; made global in join_parts
     }
     part_used_[p] = used;
+    part_peak_[p] = peak;
   });
   join_parts(n, s, false, pool);
 }
@@ -699,6 +725,7 @@ void VerletList::lay_out_pieces(size_t n, const ThreadPool* pool) {
   const size_t parts = threads * per_thread;
   pieces_.resize(parts);
   part_used_.assign(parts, 0);
+  part_peak_.assign(parts, 0);
   piece_first_.resize(parts + 1);
   for (size_t p = 0; p <= parts; ++p) piece_first_[p] = n * p / parts;
 }
@@ -707,15 +734,19 @@ void VerletList::size_pieces(size_t n) {
   // Each piece sized before the build for its slots, from the last build's list over the same slots plus a
   // tenth and kPieceSlack. A piece that grew during the build held its old and new arrays at once (a vector's
   // reallocation copies): at 10^6 spheres the list is the largest array there is. The old array is freed
-  // before the new one is allocated (the build overwrites it), and a piece more than a quarter larger than its
-  // part gives its memory back (reallocating costs a page-faulted pass over the piece: ~1% of a rebuild
-  // interval at 10^6 spheres, if it happened at each).
+  // before the new one is allocated (the build overwrites it). A piece is reallocated only when it has less than
+  // a twentieth to spare (or less than the last build's peak need: a large sphere's candidates) or is more than a
+  // quarter larger than its part (reallocating costs a page-faulted pass over the piece): with the tenth as the
+  // trigger, a list that grew by a few pairs per build was reallocated at nearly every build (a 20:1 binary of
+  // 160000 spheres compressing: 7% of its run time).
   if (offsets_.size() != n + 1) return;  // no earlier build of this size: reserve_for_uniform_density's sizes
   for (size_t p = 0; p < pieces_.size(); ++p) {
     const size_t lo = piece_first_[p], hi = piece_first_[p + 1];
-    const size_t want = static_cast<size_t>(1.1 * static_cast<double>(offsets_[hi] - offsets_[lo])) + kPieceSlack;
+    const double entries = static_cast<double>(offsets_[hi] - offsets_[lo]);
+    const size_t least = std::max(static_cast<size_t>(1.05 * entries) + kPieceSlack, part_peak_[p]);
+    const size_t want = std::max(static_cast<size_t>(1.1 * entries) + kPieceSlack, least + least / 16);
     std::vector<uint32_t>& piece = pieces_[p];
-    if (piece.capacity() >= want && piece.capacity() <= want + want / 4) continue;
+    if (piece.capacity() >= least && piece.capacity() <= want + want / 4) continue;
     std::vector<uint32_t>().swap(piece);
     piece.resize(want);
   }

@@ -136,6 +136,7 @@ class VerletList {
   std::vector<uint32_t> offsets_;
   std::vector<std::vector<uint32_t>> pieces_;  // piece p: spheres [piece_first_[p], piece_first_[p + 1])
   std::vector<size_t> piece_first_, part_used_;  // part_used_[p]: the entries piece p holds
+  std::vector<size_t> part_peak_;  // the most room piece p's last build asked for (its entries and candidates)
   CellGrid grid_;
   std::vector<double> frac_x_, frac_y_, frac_z_;  // wrapped fractional positions at the last build
   double ref_box_ = 0.0;
