@@ -157,7 +157,11 @@ FPK_API fpk_status fpk_sim_set_tau_p(fpk_sim* sim, double tau_p);        /* baro
 FPK_API fpk_status fpk_sim_set_seed(fpk_sim* sim, uint64_t seed);        /* default 1 */
 FPK_API fpk_status fpk_sim_set_cutoff(fpk_sim* sim, int32_t mode, double r_cut);
 FPK_API fpk_status fpk_sim_set_integrator(fpk_sim* sim, int32_t integrator);
-FPK_API fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin);          /* Verlet skin, default 0.3 */
+/* Verlet skin, default 0.3 (length); FPK_SKIN_AUTO: the fastest of 0.3 to 0.8 x the smallest contact length,
+ * timed in the run's first steps and again after the volume changed by 30% (the scene's 'skin = auto'; the
+ * skin never changes a result). */
+#define FPK_SKIN_AUTO (-1.0)
+FPK_API fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin);
 /* The particle-volume convention of every cube and shape template (FPK_VOLUME_HULL, the default, or
  * FPK_VOLUME_UNION), as the scene key 'volume = hull|union': it sets packing fractions and, for scenes with
  * shaped bodies, the size volumes of p*. Free spheres are pi d^3 / 6 either way; fpk_sim_add_template keeps the

@@ -328,8 +328,9 @@ fpk_status fpk_sim_set_compression(fpk_sim* sim, int32_t mode, int64_t steps) {
 
 fpk_status fpk_sim_set_skin(fpk_sim* sim, double skin) {
   FPK_ENTRY;
-  return set_param(__func__, sim, [&] { return need_finite("fpk_sim_set_skin", skin, "skin", 0.0, false); },
-                   [&](fpk::Params& p) { p.skin = skin; });
+  return set_param(__func__, sim,
+                   [&] { return skin == FPK_SKIN_AUTO ? FPK_OK : need_finite("fpk_sim_set_skin", skin, "skin", 0.0, false); },
+                   [&](fpk::Params& p) { p.skin = skin == FPK_SKIN_AUTO ? fpk::kAutoSkin : skin; });
 }
 
 fpk_status fpk_sim_set_threads(fpk_sim* sim, int32_t threads) {

@@ -15,7 +15,7 @@ add_library(fillerpack_core STATIC
   theory/hard_sphere_eos.cpp theory/root_find.cpp theory/virial.cpp theory/virial_b4.cpp
   io/binary_file.cpp io/scene_file.cpp io/thermo_csv.cpp io/trajectory_xyz.cpp io/units.cpp
   sim/checkpoint.cpp sim/compact_spheres.cpp sim/compression.cpp sim/guards.cpp sim/relaxation.cpp
-  sim/simulation.cpp
+  sim/simulation.cpp sim/skin_tuner.cpp
   validation/sphere_fluid.cpp validation/suite.cpp)
 target_include_directories(fillerpack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fillerpack_core PUBLIC Threads::Threads)

@@ -282,7 +282,12 @@ class SceneReader {
       if (!dt_auto_) p.dt = positive(l, Dim::Time);
     }
     else if (k == "tau_p") p.tau_p = positive(l, Dim::Time);
-    else if (k == "skin") p.skin = non_negative(l, Dim::Length);
+    else if (k == "skin") {
+      skin_given_ = true;
+      if (l.value == "auto") p.skin = kAutoSkin;
+      else if (l.value.find_first_of("0123456789") == std::string::npos) fail(l, "must be 'auto' or a length, got '" + l.value + "'");
+      else p.skin = non_negative(l, Dim::Length);
+    }
     else if (k == "seed") p.seed = unsigned64(l, l.value);
     else if (k == "threads") p.threads = static_cast<int>(integer(l, l.value, 1, kMaxThreads));
     else if (k == "steps") sc_.steps = static_cast<uint64_t>(integer(l, l.value, 0, std::numeric_limits<long long>::max()));
@@ -887,7 +892,7 @@ class SceneReader {
     p.kappa /= u.friction();
     p.dt /= u.time;
     p.tau_p /= u.time;
-    p.skin /= u.length;
+    if (p.skin != kAutoSkin) p.skin /= u.length;
     p.r_cut /= u.length;
     start_value_ /= u.length;
     for (BodySpec& b : bodies_) {
@@ -932,6 +937,8 @@ class SceneReader {
     // A blend's sizes span decades: one cutoff sized by the largest sphere would give the smallest ones hundreds
     // of neighbours, so a blend's pairs are cut at their own range unless the scene says otherwise.
     if (!components_.empty() && !cutoff_given_) d.params.cutoff_mode = CutoffMode::PerPair;
+    // And the skin is timed (sim/skin_tuner.h): a broad blend's best is twice a fluid's 0.3 l or more.
+    if (!components_.empty() && !skin_given_) d.params.skin = kAutoSkin;
     if (pressure_line_) {
       const std::string& key = pressure_line_->key;
       const PressureKey k = key == "p_star" ? PressureKey::PStar : key == "beta_p" ? PressureKey::BetaP : PressureKey::Pressure;
@@ -982,6 +989,7 @@ class SceneReader {
   std::vector<ComponentLine> components_;
   SizeSampling sampling_;
   bool cutoff_given_ = false;
+  bool skin_given_ = false;
   long long total_bodies_ = 0;
   VolumeConvention volume_ = VolumeConvention::Hull;
   bool have_temperature_ = false;

@@ -37,6 +37,9 @@ constexpr int kMaxThreads = 1024;
 // prefix with what it was reading.
 std::string thread_count_problem(long long threads);
 
+// Params::skin for a skin the simulation chooses itself by timing trials (sim/skin_tuner.h).
+constexpr double kAutoSkin = -1.0;
+
 struct Params {
   int n = 12;             // repulsion exponent, integer 6..400
   std::vector<ExponentOverride> n_overrides;
@@ -48,7 +51,7 @@ struct Params {
   double tau_p = 5.0;     // barostat time
   uint64_t seed = 1;
   int threads = 1;
-  double skin = 0.3;      // Verlet-list skin, length
+  double skin = 0.3;      // Verlet-list skin, length; kAutoSkin: chosen by timing (sim/skin_tuner.h)
   CutoffMode cutoff_mode = CutoffMode::Global;
   double r_cut = 0.0;     // explicit global cutoff; 0 = automatic
   Integrator integrator = Integrator::NoSquishVerlet;

@@ -193,7 +193,13 @@ void VerletList::configure(std::vector<double> cut, int ntypes, double skin) {
     const double c = cut[k] + skin;
     list_cut2_[k] = c * c;
   }
+  cut_ = std::move(cut);
   ref_box_ = 0.0;
+}
+
+void VerletList::set_skin(double skin) {
+  if (skin == skin_) return;
+  configure(cut_, ntypes_, skin);  // copies cut_ before it is moved back
 }
 
 int VerletList::cells_per_side(double box, size_t n, double range) const {

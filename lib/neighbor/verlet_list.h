@@ -44,6 +44,8 @@ class VerletList {
  public:
   // cut[a * ntypes + b] is the interaction cutoff r_c,ab; max_cut its largest value.
   void configure(std::vector<double> cut, int ntypes, double skin);
+  // Another skin for the same cutoffs: the next needs_rebuild() says yes.
+  void set_skin(double skin);
 
   void build(const SphereCoords& s, double box, ThreadPool* pool = nullptr);
   // The slots in cell order (stable within a cell): order[k] is the slot that should move to slot k.
@@ -94,6 +96,7 @@ class VerletList {
 
  private:
   std::vector<double> list_cut2_;
+  std::vector<double> cut_;  // the cutoffs configure() was given
   int ntypes_ = 0;
   double skin_ = 0.0;
   double max_cut_ = 0.0;

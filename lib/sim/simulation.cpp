@@ -90,7 +90,7 @@ void Simulation::validate() const {
   require(std::isfinite(p.kT) && p.kT > 0.0, "parameter kT: must be finite and > 0");
   require(std::isfinite(p.kappa) && p.kappa >= 0.0, "parameter kappa: must be finite and >= 0");
   require(std::isfinite(p.dt) && p.dt > 0.0, "parameter dt: must be finite and > 0");
-  require(std::isfinite(p.skin) && p.skin >= 0.0, "parameter skin: must be finite and >= 0");
+  require(p.skin == kAutoSkin || (std::isfinite(p.skin) && p.skin >= 0.0), "parameter skin: must be finite and >= 0, or auto");
   require(thread_count_problem(p.threads).empty(), "parameter threads: " + thread_count_problem(p.threads));
   require(std::isfinite(p.r_cut) && p.r_cut >= 0.0, "parameter r_cut: must be finite and >= 0 (0 = automatic)");
   require(p.compression == CompressionMode::Off || p.compression == CompressionMode::Auto ||
@@ -185,7 +185,12 @@ void Simulation::configure_machinery() {
       // A type no body uses has no pairs: its cutoff must not size the list's cells or the box's bound.
       cut[a * nt + b] = used[a] && used[b] ? c.r_cut : 0.0;
     }
-  list_.configure(cut, nt, par_.skin);
+  if (par_.skin == kAutoSkin) {  // candidates in units of the smallest contact length (the force unit's)
+    std::vector<double> candidates;
+    for (double c : skin_candidates_in_contact_lengths()) candidates.push_back(c * l_min);
+    skin_tuner_ = std::make_unique<SkinTuner>(candidates, kSkinTrialSteps, sys_.box * sys_.box * sys_.box);
+  }
+  list_.configure(cut, nt, skin_tuner_ ? skin_tuner_->skin() : par_.skin);
   require(sys_.box > 2.0 * list_.max_cut(),
           "system: box side " + std::to_string(sys_.box) + " must exceed twice the largest cutoff " +
               std::to_string(list_.max_cut()) + " (minimum image)");
@@ -474,7 +479,9 @@ void Simulation::step() {
     check_guards();
     times_.guards += seconds_since(tg);
   }
-  times_.total += seconds_since(t0);
+  const double seconds = seconds_since(t0);
+  times_.total += seconds;
+  if (skin_tuner_) list_.set_skin(skin_tuner_->after_step(seconds, sys_.box * sys_.box * sys_.box));
 }
 
 uint64_t Simulation::run(uint64_t steps, const std::function<bool(uint64_t)>& progress, uint64_t progress_every) {

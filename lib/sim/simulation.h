@@ -22,6 +22,7 @@
 #include "sim/compression.h"
 #include "sim/guards.h"
 #include "sim/relaxation.h"
+#include "sim/skin_tuner.h"
 
 namespace fpk {
 
@@ -97,6 +98,8 @@ class Simulation {
   const std::vector<uint32_t>& slot_ids() const { return compact_ ? compact_->ids() : slot_id_; }
 
   const PhaseTimes& phase_times() const { return times_; }
+  // With skin = auto, the tuner (its choice and trials); nullptr for a fixed skin.
+  const SkinTuner* skin_tuner() const { return skin_tuner_.get(); }
 
   // Changing the thread count never changes results.
   void set_threads(int threads);
@@ -140,6 +143,7 @@ class Simulation {
   CompressionPlan compression_;  // sim/compression.cpp; in the checkpoint
   Params step_par_;              // par_ with the ramped target pressure, while the ramp runs
   PhaseTimes times_;
+  std::unique_ptr<SkinTuner> skin_tuner_;  // skin = auto: chooses the list's skin by timing steps
   KineticCache kinetic_cache_;
   bool relax_pending_ = false;  // the start overlaps: loads are computed after the relaxation
 

@@ -88,6 +88,7 @@ static void same_bits_as_the_scene(const char* scene) {
   CHECK(built == loaded);
   fpk_sim_destroy(sim);
   fpk_sim_destroy(from_file);
+  /* (the scene's blend times its skin, skin = auto; the setup calls keep 0.3: the skin changes no bit) */
   printf("C host: the blend built by setup calls and the scene give the same state after 40 steps\n");
 }
 
@@ -108,6 +109,8 @@ static void misuse_is_named(void) {
   CHECK(fpk_sim_create(&sim) == FPK_OK);
   CHECK(fpk_sim_add_sphere_type(sim, "glass", 1.0, 1.0, 1.0, &type) == FPK_OK);
   CHECK(fpk_sim_add_sphere_template(sim, type, &templ) == FPK_OK);
+  CHECK(fpk_sim_set_skin(sim, FPK_SKIN_AUTO) == FPK_OK); /* the timed skin; any other negative one is refused */
+  expect(fpk_sim_set_skin(sim, -2.0), FPK_ERR_INVALID, "skin");
   expect(fpk_sim_add_component(sim, "x", 1, FPK_PSD_LOG_NORMAL, log_normal, 2, 1.0, 0.0, 0.0, &component),
          FPK_ERR_INVALID, "argument 'templ' is 1");
   expect(fpk_sim_add_component(sim, "x", templ, 9, log_normal, 2, 1.0, 0.0, 0.0, &component), FPK_ERR_INVALID,

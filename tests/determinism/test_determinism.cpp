@@ -78,6 +78,18 @@ TEST(Determinism, SkinNeverChangesTheState) {
   EXPECT_NE(a->neighbour_list().build_count(), b->neighbour_list().build_count());
 }
 
+// skin = auto (sim/skin_tuner.h) switches the skin while it times its trials, then keeps the fastest: whatever
+// the timings chose, the bits are those of a fixed skin.
+TEST(Determinism, AnAutoSkinNeverChangesTheState) {
+  auto fixed = test::make_sim(test::kCubeSphereNpt, "cube-sphere", 2, 0.3);
+  auto tuned = test::make_sim(test::kCubeSphereNpt, "cube-sphere", 2, kAutoSkin);
+  fixed->run(kSteps);
+  tuned->run(kSteps);
+  EXPECT_EQ(hex64(tuned->state_hash()), hex64(fixed->state_hash()));
+  ASSERT_NE(tuned->skin_tuner(), nullptr);
+  EXPECT_GE(tuned->skin_tuner()->choices(), 1u) << "the trials never ended";
+}
+
 TEST(Determinism, CheckpointRestartContinuesBitwise) {
   char dir[] = "/tmp/fpk_ckpt_XXXXXX";
   ASSERT_NE(mkdtemp(dir), nullptr);

@@ -122,17 +122,25 @@ TEST(SceneBlend, AShapedComponentIsTheShapeScaledToEachClassSize) {
   EXPECT_GE(checked, 3);
 }
 
-TEST(SceneBlend, BlendDefaultsArePerPairCutoffsARandomStartAndTheRecommendedStep) {
+TEST(SceneBlend, BlendDefaultsArePerPairCutoffsARandomStartTheRecommendedStepAndATimedSkin) {
   const Scene s = parse(kHead + "psd = p lognormal 1 1.35\ncomponent = glass sphere A psd=p\n");
   EXPECT_EQ(s.params.cutoff_mode, CutoffMode::PerPair);
   EXPECT_EQ(s.start, "random");
+  EXPECT_EQ(s.params.skin, kAutoSkin);
   const Simulation sim(s.system, s.params);
   EXPECT_EQ(s.params.dt, sim.recommended_dt());
+  ASSERT_NE(sim.skin_tuner(), nullptr);
+  // The first candidate is 0.3 of the smallest contact length (the finest class's sigma here: eps = kT).
+  double finest_sigma = 1e300;
+  for (const SphereType& t : s.system.types) finest_sigma = std::min(finest_sigma, t.sigma);
+  EXPECT_NEAR(sim.neighbour_list().skin(), 0.3 * finest_sigma, 1e-12);
   const Scene given = parse(kHead + "psd = p lognormal 1 1.35\ncomponent = glass sphere A psd=p\ncutoff = auto\n"
-                            "dt = 0.001\nstart = lattice\n");
+                            "dt = 0.001\nstart = lattice\nskin = 0.4\n");
   EXPECT_EQ(given.params.cutoff_mode, CutoffMode::Global);
   EXPECT_EQ(given.params.dt, 0.001);
   EXPECT_EQ(given.start, "lattice");
+  EXPECT_EQ(given.params.skin, 0.4);
+  EXPECT_EQ(Simulation(given.system, given.params).skin_tuner(), nullptr);
 }
 
 TEST(SceneBlend, TheSameSceneGivesTheSameBodiesAndAnotherSeedOtherPositionsOfTheSameClasses) {

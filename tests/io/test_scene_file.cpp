@@ -121,6 +121,14 @@ TEST(SceneFile, PairExponentOverrides) {
   expect_error(kBase + "n_pair = s s\n", "test.scene:3: key 'n_pair'", "expected 'TYPE_A TYPE_B N'");
 }
 
+// skin = auto: the simulation times its candidates (sim/skin_tuner.h); a real-units scene converts no sentinel.
+TEST(SceneFile, AnAutoSkinIsKeptAsTheSentinelInAnyUnits) {
+  EXPECT_EQ(parse(kBase + "skin = auto\n").params.skin, kAutoSkin);
+  EXPECT_EQ(parse(kReal + "skin = auto\n").params.skin, kAutoSkin);
+  EXPECT_EQ(parse(kBase).params.skin, 0.3);  // a scene of one size keeps the fixed default
+  expect_error(kBase + "skin = automatic\n", "test.scene:3: key 'skin'", "must be 'auto' or a length, got 'automatic'");
+}
+
 TEST(SceneFile, ScalarRunParameters) {
   const Scene s = parse(kBase + "kappa = 0\ndt = 0.002\ntau_p = 3\nskin = 0.5\nseed = 18446744073709551615\nthreads = 7\n"
                         "integrator = fincham\nsteps = 5000\nreport_every = 250\n");

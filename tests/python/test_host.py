@@ -484,6 +484,8 @@ class TestCustomSetup(unittest.TestCase):
             sim.set_integrator(fillerpack.INTEGRATOR_NO_SQUISH)
             sim.set_compression("ramp", 500)
             sim.set_compression(fillerpack.COMPRESSION_AUTO)
+            sim.set_skin("auto")
+            sim.set_skin(fillerpack.SKIN_AUTO)
             sim.set_skin(0.4)
             sim.set_threads(2)
             sim.start()

@@ -1,6 +1,8 @@
 // Scenes shared between tests (the determinism and golden tests, the golden tool, the compression and guard tests).
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -96,11 +98,12 @@ tau_p = 5
 seed = 712
 )";
 
+// skin: NaN keeps the scene's own; a length, or kAutoSkin.
 inline std::unique_ptr<Simulation> make_sim(const char* scene_text, const std::string& name, int threads = 1,
-                                            double skin = -1.0) {
+                                            double skin = std::numeric_limits<double>::quiet_NaN()) {
   Scene sc = parse_scene(scene_text, name);
   sc.params.threads = threads;
-  if (skin >= 0.0) sc.params.skin = skin;
+  if (!std::isnan(skin)) sc.params.skin = skin;
   return std::make_unique<Simulation>(std::move(sc.system), std::move(sc.params));
 }
 

@@ -37,6 +37,8 @@ BenchResult measure(fpk::Simulation& sim, uint64_t warmup, uint64_t steps) {
   r.rebuilds_per_1000 = 1000.0 * static_cast<double>(builds1 - builds0) / static_cast<double>(steps);
 
   r.pairs_per_sphere = static_cast<double>(sim.neighbour_list().pair_count()) / static_cast<double>(r.spheres);
+  r.skin = sim.neighbour_list().skin();
+  r.skin_auto = sim.skin_tuner() != nullptr;
   const fpk::Observables o = sim.observables();
   r.packing_fraction = o.packing_fraction;
   r.temperature_trans = o.temperature_trans;

@@ -21,6 +21,8 @@ struct BenchResult {
   double outside_us = 0.0;  // wall time per step outside Simulation::step (the run loop itself)
   double rebuilds_per_1000 = 0.0;
   double pairs_per_sphere = 0.0;  // in the neighbour list at the end (within r_c + skin)
+  double skin = 0.0;              // the list's skin at the end (scene length units)
+  bool skin_auto = false;         // chosen by timing (skin = auto)
   double packing_fraction = 0.0, temperature_trans = 0.0;
   uint64_t peak_rss_bytes = 0;
 

@@ -23,6 +23,7 @@ void print_report(std::FILE* out, const BenchResult& r) {
   row("integrator", r.integrator_us);
   row("run loop", r.outside_us);
   std::fprintf(out, "  rebuilds         %.2f per 1000 steps\n", r.rebuilds_per_1000);
+  std::fprintf(out, "  skin             %g l%s\n", r.skin, r.skin_auto ? " (skin = auto: the fastest of its trials)" : "");
   std::fprintf(out, "  neighbour list   %.2f pairs/sphere\n", r.pairs_per_sphere);
   std::fprintf(out, "  final state      packing fraction %.4f, T_trans %.4f kT\n", r.packing_fraction,
                r.temperature_trans);

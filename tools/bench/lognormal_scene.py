@@ -39,7 +39,8 @@ def main():
     print("# Benchmark: a log-normal size distribution (sigma_ln 0.5 in ln d, by volume) truncated to a 20:1 range")
     print("# and sampled into one sphere type per size class, at p* = 1 with per-pair cutoffs r_c,ij = 2 d_ij: what many")
     print("# size classes cost against spheres4000.scene (the size-distribution target: at most 1.5x its cost per")
-    print("# sphere-step). Model as in binary10to1.scene: n = 12, kT = 1, kappa 4.5, dt 0.005, tau_p 5, mass 1, skin 0.3.")
+    print("# sphere-step). Model as in binary10to1.scene: n = 12, kT = 1, kappa 4.5, dt 0.005, tau_p 5, mass 1, but skin auto")
+    print("# (the fastest of 0.3-0.8 l, timed in the 300 warm-up steps; a blend's default).")
     print("# Composition: classes evenly spaced in ln sigma from 1 to 20; class k's number of spheres is its log-normal")
     print("# volume weight over sigma_k^3 (rounded, at least 1: the largest classes hold a sphere each, slightly more")
     print("# volume in the tail than the log-normal). The box must stay above twice the largest cutoff (4 x 21.1 = 84.4):")
@@ -54,7 +55,7 @@ def main():
         print(f"sphere_type = c{k:02d} {s:.6f} 1 1")
     for k, c in enumerate(counts):
         print(f"body = sphere c{k:02d} {c}")
-    print(f"cutoff = per_pair\nskin = 0.3\nstart = random\nbox = {a.box:g}\nensemble = npt\np_star = 1\ntau_p = 5\nseed = {a.seed}")
+    print(f"cutoff = per_pair\nskin = auto\nstart = random\nbox = {a.box:g}\nensemble = npt\np_star = 1\ntau_p = 5\nseed = {a.seed}")
 
 
 if __name__ == "__main__":

@@ -132,6 +132,8 @@ void print_summary(const fpk::Scene& sc, const fpk::Simulation& sim, const RunPl
               static_cast<unsigned long long>(r.step));
   std::printf("  wall time %.2f s for %llu steps: %.0f steps/s, %.3g sphere-steps/s\n", secs,
               static_cast<unsigned long long>(r.steps_run), rate, rate * static_cast<double>(sim.sphere_count()));
+  if (const fpk::SkinTuner* tuner = sim.skin_tuner())
+    std::printf("  neighbour-list skin (auto): %s\n", tuner->summary(1.0 / u.length(1.0), u.L).c_str());
 }
 
 void write_results(const std::string& path, const fpk::Scene& sc, const fpk::Simulation& sim, const RunSummary& r) {

@@ -52,6 +52,7 @@ module fillerpack
   ! ---- fpk_sim_set_cutoff modes and fpk_sim_set_integrator values ----
   integer(c_int32_t), parameter, public :: FPK_CUTOFF_GLOBAL = 0
   integer(c_int32_t), parameter, public :: FPK_CUTOFF_PER_PAIR = 1
+  real(c_double), parameter, public :: FPK_SKIN_AUTO = -1.0_c_double  ! fpk_sim_set_skin: the timed skin
   integer(c_int32_t), parameter, public :: FPK_INTEGRATOR_NO_SQUISH = 0
   integer(c_int32_t), parameter, public :: FPK_INTEGRATOR_FINCHAM = 1
   ! ---- fpk_sim_set_volume_convention values ----

@@ -34,7 +34,7 @@ except ImportError:  # pragma: no cover - depends on the host
 __all__ = [
     "FPK_ABI_VERSION", "FPK_OK", "FPK_ERR_NULL", "FPK_ERR_INVALID", "FPK_ERR_IO", "FPK_ERR_NUMERIC",
     "FPK_ERR_BUFFER_SIZE", "FPK_ERR_STATE", "FPK_CANCELLED", "FPK_ERR_INTERNAL",
-    "CUTOFF_GLOBAL", "CUTOFF_PER_PAIR", "INTEGRATOR_NO_SQUISH", "INTEGRATOR_FINCHAM",
+    "CUTOFF_GLOBAL", "CUTOFF_PER_PAIR", "SKIN_AUTO", "INTEGRATOR_NO_SQUISH", "INTEGRATOR_FINCHAM",
     "VOLUME_HULL", "VOLUME_UNION",
     "COMPRESSION_OFF", "COMPRESSION_AUTO", "COMPRESSION_RAMP",
     "PSD_LOG_NORMAL", "PSD_ROSIN_RAMMLER", "PSD_POWER_LAW", "PSD_QUANTILES_LOG_NORMAL",
@@ -60,6 +60,7 @@ FPK_ERR_INTERNAL = 99
 
 CUTOFF_GLOBAL = 0
 CUTOFF_PER_PAIR = 1
+SKIN_AUTO = -1.0
 INTEGRATOR_NO_SQUISH = 0
 INTEGRATOR_FINCHAM = 1
 VOLUME_HULL = 0
@@ -831,6 +832,10 @@ class Simulation:
                    _int("set_compression", "steps", steps, _I64))
 
     def set_skin(self, skin):
+        """A length (default 0.3), or SKIN_AUTO / 'auto': the fastest of 0.3 to 0.8 x the smallest contact length,
+        timed in the run's first steps (the skin never changes a result)."""
+        if isinstance(skin, str) and skin == "auto":
+            skin = SKIN_AUTO
         self._call("set_skin", "fpk_sim_set_skin", _float("set_skin", "skin", skin))
 
     def set_volume_convention(self, convention):
