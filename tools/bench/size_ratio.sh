@@ -5,6 +5,7 @@
 #
 #   tools/bench/size_ratio.sh BASE_BENCH NEW_BENCH [ROUNDS] [OUT_PREFIX]
 #
+# The same build as BASE_BENCH and NEW_BENCH measures that build alone, its runs pooled (2 x ROUNDS per scene).
 # Each round runs every scene on 1 and 2 threads with 300 warm-up steps, base and new back to back, the order
 # swapped every round. Writes OUT_PREFIX.csv (default size_ratio: one fillerpack_bench CSV row per run, the
 # round first) and prints a markdown table: per scene, thread count and build the best sphere-steps/s of the
@@ -25,12 +26,14 @@ for who in base new; do
     echo "0,$("$bin" "$FPK_BENCH_DIR/scenes/smoke.scene" --threads "$threads" --warmup 10 --steps 10 --label "$who-smoke-t$threads" --csv | tail -1)" >> "$out.csv"
   done
 done
-python3 - "$out.csv" <<'PY'
+same=0; [ "$base" -ef "$new" ] && same=1  # one build given twice: its runs pooled, one row per scene
+python3 - "$out.csv" "$same" <<'PY'
 import collections, csv, sys
 runs = collections.defaultdict(list)
+same = sys.argv[2] == "1" 
 for r in csv.DictReader(open(sys.argv[1])):
     who, scene, threads = r["label"].split("-", 2)
-    runs[(scene, threads, who)].append(r)
+    runs[(scene, threads, "new" if same else who)].append(r)
 def best(rows):
     return max(rows, key=lambda r: float(r["sphere_steps_per_s"]))
 def own(row, threads, who):
@@ -40,7 +43,7 @@ print("| scene | threads | build | sphere-steps/s (best, range) | cost / spheres
 print("|---|---|---|---|---|---|---|---|---|---|")
 for scene in ("spheres4000", "spheres32000", "binary10to1", "binary20to1", "lognormal05"):
     for threads in ("t1", "t2"):
-        for who in ("base", "new"):
+        for who in (("new",) if same else ("base", "new")):
             rows = runs[(scene, threads, who)]
             top = best(rows)
             rate = float(top["sphere_steps_per_s"])
