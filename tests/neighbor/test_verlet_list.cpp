@@ -423,30 +423,36 @@ TEST(VerletList, NoPairOfCellsTwoApartIsMissedWhenCellsAreWiderThanTheListRange)
   expect_no_pair_missed_while_no_rebuild_is_due(25.9, 18);
 }
 
+// A sphere at (centre, centre, centre) with `others` spheres on a Fibonacci shell of `radius` around it, each its
+// own body; the centre of type centre_type, the shell of shell_type.
+Cloud sphere_in_a_shell(size_t others, double radius, double centre, int centre_type, int shell_type) {
+  Cloud c;
+  const size_t n = others + 1;
+  for (size_t k = 0; k < n; ++k) {
+    const double t = k == 0 ? 0.0 : (static_cast<double>(k) - 0.5) / (n - 1);
+    const double zc = 1.0 - 2.0 * t, rho = std::sqrt(std::max(0.0, 1.0 - zc * zc)), phi = 2.399963229728653 * k;
+    const double r = k == 0 ? 0.0 : radius;
+    c.x.push_back(centre + r * rho * std::cos(phi));
+    c.y.push_back(centre + r * rho * std::sin(phi));
+    c.z.push_back(centre + r * zc);
+    c.body.push_back(static_cast<int32_t>(k));
+    c.type.push_back(k == 0 ? centre_type : shell_type);
+  }
+  return c;
+}
+
 // The fixed-point bound of math/fixed_point.h lowers the heavy-pair force in proportion to the most list
 // neighbours of any sphere: the build must report that count exactly once it may exceed kBoundedDegree (it skips
 // the count only when the cells' occupancies rule that out), whether its slots are in cell order or not. One
-// sphere with 8200 others on a shell around it: max_degree() is 8200.
+// sphere with 8200 others on a shell of radius 1.2 around it (the list range is 1.3): max_degree() is 8200.
 TEST(VerletList, ReportsTheMostNeighboursOfAnySphereAboveTheBoundedDegree) {
   for (bool sorted : {false, true}) {
-    Cloud c;
-    const size_t n = 8201;
-    for (size_t k = 0; k < n; ++k) {
-      // the centre, then a Fibonacci shell of radius 1.2 (the list range is 1.3)
-      const double t = k == 0 ? 0.0 : (static_cast<double>(k) - 0.5) / (n - 1);
-      const double zc = 1.0 - 2.0 * t, rho = std::sqrt(std::max(0.0, 1.0 - zc * zc)), phi = 2.399963229728653 * k;
-      const double r = k == 0 ? 0.0 : 1.2;
-      c.x.push_back(10.0 + r * rho * std::cos(phi));
-      c.y.push_back(10.0 + r * rho * std::sin(phi));
-      c.z.push_back(10.0 + r * zc);
-      c.body.push_back(static_cast<int32_t>(k));
-      c.type.push_back(0);
-    }
+    Cloud c = sphere_in_a_shell(8200, 1.2, 10.0, 0, 0);
     VerletList list;
     list.configure({1.0}, 1, 0.3);
     if (sorted) c = in_cell_order(c, list, 20.0);
     list.build(c.coords(), 20.0);
-    EXPECT_EQ(list.max_degree(), n - 1) << "sorted " << sorted;
+    EXPECT_EQ(list.max_degree(), 8200u) << "sorted " << sorted;
   }
 }
 
@@ -454,18 +460,7 @@ TEST(VerletList, ReportsTheMostNeighboursOfAnySphereAboveTheBoundedDegree) {
 // sphere (type 0) with 2^18 + 1 small ones (type 1) on a shell of radius 20 around it, the small ones 0.14
 // apart, beyond their own list range of 0.011.
 TEST(VerletList, RefusesASphereWithMoreNeighboursThanTheFixedPointBoundAllows) {
-  Cloud c;
-  const size_t n = kMaxNeighboursPerSphere + 2;
-  for (size_t k = 0; k < n; ++k) {
-    const double t = k == 0 ? 0.0 : (static_cast<double>(k) - 0.5) / (n - 1);
-    const double zc = 1.0 - 2.0 * t, rho = std::sqrt(std::max(0.0, 1.0 - zc * zc)), phi = 2.399963229728653 * k;
-    const double r = k == 0 ? 0.0 : 20.0;
-    c.x.push_back(30.0 + r * rho * std::cos(phi));
-    c.y.push_back(30.0 + r * rho * std::sin(phi));
-    c.z.push_back(30.0 + r * zc);
-    c.body.push_back(static_cast<int32_t>(k));
-    c.type.push_back(k == 0 ? 0 : 1);
-  }
+  const Cloud c = sphere_in_a_shell(kMaxNeighboursPerSphere + 1, 20.0, 30.0, 0, 1);
   VerletList list;
   list.configure({20.05, 20.05, 20.05, 0.001}, 2, 0.01);
   try {
