@@ -461,7 +461,7 @@ void VerletList::build(const SphereCoords& s, double box, ThreadPool* pool) {
     part_peak_[p] = peak;
   });
   // A sphere's neighbours all sit in the 27 cells around it (cells at least one list range wide): when 27 x
-  // the fullest cell is below the limit, no sphere can reach it and the exact count is skipped.
+  // the fullest cell is at most kBoundedDegree, no sphere has more and the exact count is skipped.
   uint32_t fullest = 0;
   for (size_t c = 0; cells > 0 && c + 1 < grid_.head.size(); ++c) fullest = std::max(fullest, grid_.head[c + 1] - grid_.head[c]);
   join_parts(n, s, cells > 0 && 27u * fullest <= kBoundedDegree, pool);
