@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Compression protocol study (issue 7, docs/hard-cases.md): runs one constant-pressure scene with several
+"""Compression protocol study (docs/hard-cases.md): runs one constant-pressure scene with several
 `compression` settings and prints, per setting, the temperatures during and after the compression.
 
   compression_study.py FILLERPACK SCENE WORKDIR STEPS [--threads N] [--window W] SETTING...

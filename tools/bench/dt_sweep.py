@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Speed against error of the time step (issue 5): runs a scene at several time steps with each integrator
+"""Speed against error of the time step (docs/performance.md): runs a scene at several time steps with each integrator
 and measures what a larger dt costs in accuracy and saves in time.
 
 usage: /usr/bin/python3 tools/bench/dt_sweep.py [--build DIR] [--scene SCENE] [options]   (--help for all)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Soak test (issue 7): a long constant-pressure run of many cubes, checkpointed so that it survives
+"""Soak test (the guard rails and checkpoints, docs/robustness.md): a long constant-pressure run of many cubes, checkpointed so that it survives
 interruption, and the drift of temperature (translational, rotational), p* and packing fraction per 10^5
 steps, each a slope with an error bar from block averages, with the peak memory of the run.
 
