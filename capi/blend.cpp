@@ -11,19 +11,18 @@ namespace {
 // made.
 fpk_status distribution_of(const char* fn, int32_t form, const double* psd, int64_t len,
                            std::vector<fpk::SizeDistribution>& out, std::string& origin) {
-  auto need_len = [&](int64_t n, const char* what) {
-    if (len == n) return FPK_OK;
-    return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'psd_len' is " + std::to_string(len) + ", but form " +
-                                     std::to_string(form) + " takes " + std::to_string(n) + " values (" + what + ")");
-  };
-  // The length is checked against the form before a value is read.
-  const int64_t want = form == FPK_PSD_LOG_NORMAL || form == FPK_PSD_ROSIN_RAMMLER ? 2
-                       : form == FPK_PSD_TABLE                                   ? len
-                                                                                 : 3;
-  if (form >= FPK_PSD_LOG_NORMAL && form <= FPK_PSD_TABLE && len == want)
+  // A value is read only once the length holds for the form (the caller's array may be shorter otherwise).
+  auto need_finite_values = [&] {
     for (int64_t k = 0; k < len; ++k)
       if (!std::isfinite(psd[k]))
         return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'psd' has a non-finite value at " + std::to_string(k));
+    return FPK_OK;
+  };
+  auto need_len = [&](int64_t n, const char* what) {
+    if (len == n) return need_finite_values();
+    return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'psd_len' is " + std::to_string(len) + ", but form " +
+                                     std::to_string(form) + " takes " + std::to_string(n) + " values (" + what + ")");
+  };
   switch (form) {
     case FPK_PSD_LOG_NORMAL:
       FPK_TRY(need_len(2, "median, geometric standard deviation"));
@@ -49,6 +48,7 @@ fpk_status distribution_of(const char* fn, int32_t form, const double* psd, int6
       return FPK_OK;
     }
     case FPK_PSD_TABLE: {
+      FPK_TRY(need_finite_values());  // its length is the caller's: the values are checked before the shape
       if (len < 3 || len % 2 == 0)
         return fail(FPK_ERR_INVALID, std::string(fn) + ": argument 'psd_len' is " + std::to_string(len) +
                                          ", but a table of n bins takes n + 1 edges and n percents (2n + 1 values, n >= 1)");

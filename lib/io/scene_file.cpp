@@ -598,8 +598,7 @@ class SceneReader {
       w.pop_back();
     }
     if (w.size() != 4) fail(l, "expected 'NAME D_LO D_HI PERCENT', got '" + l.value + "'");
-    const auto named = std::find_if(psds_.begin(), psds_.end(), [&](const PsdSpec& q) { return q.name == w[0]; });
-    PsdSpec* p = named == psds_.end() ? nullptr : &*named;
+    PsdSpec* p = psd_named(w[0]);
     if (!p) fail(l, "unknown size distribution '" + w[0] + "' (define it with 'psd = " + w[0] + " table' first)");
     if (p->form != "table") fail(l, "size distribution '" + w[0] + "' (line " + std::to_string(p->line) + ") is not a table");
     const std::vector<double> edge = psd_lengths(l, w, 1, 2, unit);
@@ -843,6 +842,9 @@ class SceneReader {
     for (const PsdSpec& p : psds_)
       if (p.name == name) return &p;
     return nullptr;
+  }
+  PsdSpec* psd_named(const std::string& name) {
+    return const_cast<PsdSpec*>(static_cast<const SceneReader*>(this)->psd_named(name));
   }
 
   const Line& line_with(int number) const {

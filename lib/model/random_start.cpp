@@ -45,19 +45,24 @@ class PlacedSpheres {
       if (spheres_of_type[t] > 0) by_size.push_back(static_cast<int>(t));
     std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return d[a] < d[b]; });
     size_t spheres = 0;
-    for (size_t k = 0; k < by_size.size(); ++k) {
-      const int t = by_size[k];
-      if (groups_.empty() || d[t] > 2.0 * groups_.back().narrowest) groups_.push_back(Group{d[t], d[t], 1, 0, {}});
-      Group& g = groups_.back();
-      g.widest = d[t];
-      g.count += spheres_of_type[t];
+    std::vector<size_t> count;  // per group: the spheres of its types to be placed
+    double narrowest = 0.0;     // the current group's first diameter
+    for (const int t : by_size) {
+      if (groups_.empty() || d[t] > 2.0 * narrowest) {
+        groups_.push_back(Group{});
+        count.push_back(0);
+        narrowest = d[t];
+      }
+      groups_.back().widest = d[t];
+      count.back() += spheres_of_type[t];
       group_of_type_[t] = static_cast<int>(groups_.size() - 1);
       spheres += spheres_of_type[t];
     }
-    for (Group& g : groups_) {
+    for (size_t k = 0; k < groups_.size(); ++k) {
+      Group& g = groups_[k];
       const double cells = std::floor(box / g.widest);
       int n = cells >= 3.0 ? static_cast<int>(std::min(cells, 1024.0)) : 1;
-      while (n > 3 && static_cast<double>(n) * n * n > 2.0 * static_cast<double>(g.count) + 27.0) --n;
+      while (n > 3 && static_cast<double>(n) * n * n > 2.0 * static_cast<double>(count[k]) + 27.0) --n;
       g.side = n;
       g.head.assign(static_cast<size_t>(n) * n * n, kNone);
     }
@@ -101,9 +106,8 @@ class PlacedSpheres {
 
  private:
   struct Group {
-    double narrowest, widest;
-    size_t count;  // spheres of the group's types to be placed
-    int side;      // cells per box side
+    double widest = 0.0;  // the largest clearance diameter of its types
+    int side = 1;         // cells per box side
     std::vector<uint32_t> head;
   };
   int cell(double x, int n) const { return std::min(n - 1, static_cast<int>(x / box_ * n)); }

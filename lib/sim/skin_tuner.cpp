@@ -63,7 +63,7 @@ double SkinTuner::after_step(double step_seconds, double volume) {
 
 std::string SkinTuner::summary(double length_unit, const std::string& length_name) const {
   char buf[96];
-  if (choices_ == 0) return "not chosen yet (the trials take " + std::to_string(order_.size() * trial_steps_) + " steps)";
+  if (choices_ == 0) return "not chosen yet (the trials take " + std::to_string(steps_per_tuning()) + " steps)";
   std::snprintf(buf, sizeof buf, "%g %s", chosen_ / length_unit, length_name.c_str());
   std::string s = buf;
   s += " (chosen " + std::to_string(choices_) + " time(s); last trials, fastest mean step:";

@@ -44,6 +44,9 @@ class SkinTuner {
   // caller's length unit, with each candidate's fastest window at that choice.
   std::string summary(double length_unit, const std::string& length_name) const;
   uint64_t choices() const { return choices_; }
+  const std::vector<double>& candidates() const { return candidates_; }
+  // Steps one tuning takes: a warm-up window, then every candidate up and down.
+  uint64_t steps_per_tuning() const { return (2 * candidates_.size() + 1) * trial_steps_; }
 
  private:
   void start_trials(double volume);

@@ -117,13 +117,13 @@ void print_cutoffs(const fpk::Scene& sc, const fpk::Simulation& sim, const Shown
   if (!blend.types.empty())
     std::printf("  pairs with the components' size classes: r_c from %.6f to %.6f %s\n", u.length(blend_min),
                 u.length(blend_max), u.L.c_str());
-  if (p.skin == fpk::kAutoSkin) {
-    const std::vector<double>& c = fpk::skin_candidates_in_contact_lengths();
-    const double start = sim.neighbour_list().skin(), l_min = start / c.front();
+  if (const fpk::SkinTuner* tuner = sim.skin_tuner()) {
+    const std::vector<double>& c = tuner->candidates();
+    const double start = sim.neighbour_list().skin();
     std::printf("  Verlet-list skin auto: the fastest of %g to %g %s, timed in the run's first %llu steps (starts at "
                 "%g %s: pairs are listed within r_c + skin, up to %.6f %s)\n",
-                u.length(c.front() * l_min), u.length(c.back() * l_min), u.L.c_str(),
-                static_cast<unsigned long long>((2 * c.size() + 1) * fpk::kSkinTrialSteps), u.length(start), u.L.c_str(),
+                u.length(c.front()), u.length(c.back()), u.L.c_str(),
+                static_cast<unsigned long long>(tuner->steps_per_tuning()), u.length(start), u.L.c_str(),
                 u.length(sim.neighbour_list().max_cut() + start), u.L.c_str());
   } else {
     std::printf("  Verlet-list skin %g %s: pairs are listed within r_c + skin (up to %.6f %s)\n", u.length(p.skin),
